@@ -10,9 +10,21 @@ validate(config, "workflow/schemas/config.schema.yaml")
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/shocktube.smk"
+include: "workflow/rules/figures_ch2.smk"
+include: "workflow/rules/settle.smk"
+include: "workflow/rules/disk.smk"
+include: "workflow/rules/chapter3.smk"
+include: "workflow/rules/h2.smk"
+include: "workflow/rules/figures_ch4.smk"
 
 
 rule all:
     input:
         shocktube_targets(),
+        ch2_targets(),
+        settle_targets(),
+        disk_targets(),
+        ch3_targets(),
+        h2_targets(),
+        ch4_targets(),
     default_target: True

@@ -1,13 +1,151 @@
-# Default run, sized for 2 cores: the Mach 2 isothermal shock of thesis Fig 2.8 for the four
-# schemes, at resolution 8 instead of the thesis's 11. Every key of a sweep but `name` lists
+# Default run, sized for 2 cores: every table and figure of thesis Chapter 2 (Sections
+# 2.3-2.5) and the studies past it, in about 15 minutes. Every key of a sweep but `name` lists
 # values; the sweep runs every combination. All keys: workflow/schemas/config.schema.yaml.
+# Lower resolutions than the thesis's (config/thesis.yaml has those): the penetration tables
+# and the alpha histories at 4 particles per unit length (thesis 8; the free-streaming count
+# is then 8 and 16 layers at 2/v0 and 4/v0, compare fractions), Figs 2.2-2.4, 2.8, 2.10, 2.11
+# at 6 (thesis 8, 11), Fig 2.7 at 4-7 (thesis 6-12), Fig 2.9 at 8 (thesis 11: below 8 the
+# 100-fold compression of the Mach 20 shock stacks the particles into columns and the density
+# comes out far too high), the speed charts at 4-6.
 shocktube:
   threads: 1
   sweeps:
-    - name: fig2.8
-      scheme: [sph, xsph, asph, axsph]
-      lattice: [unaligned]
-      eos: [isothermal]
-      v0: [1.0]
-      resolution: [8]
-      t_end: [1.0]
+    - {name: calibration, scheme: [sph], lattice: [offset], eos: [isothermal], v0: [1],
+       resolution: [4], t_end_v0: [4], alpha: [0], half_length: [auto], pressure_free: [true]}
+    - {name: table2.1, scheme: [sph, xsph, asph, axsph], lattice: [offset], eos: [isothermal],
+       v0: [1, 2, 5, 10, 20], resolution: [4], t_end_v0: [4], half_length: [auto]}
+    - {name: table2.4, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
+       eos: [isothermal], v0: [1, 2, 5, 10, 20], resolution: [4], t_end_v0: [4],
+       half_length: [auto]}
+    - {name: table2.2, scheme: [asph, axsph], lattice: [offset], eos: [isothermal], v0: [5],
+       resolution: [4], t_end_v0: [4], source_factor: [1, 2, 4, 10], half_length: [auto]}
+    - {name: table2.3, scheme: [xsph], lattice: [offset], eos: [isothermal], v0: [1, 5],
+       resolution: [4], t_end_v0: [2], alpha: [0, 1],
+       epsilon: [0.0, 0.2, 0.4, 0.6, 0.8, 1.0], half_length: [auto]}
+    - {name: mach-scan, scheme: [sph, xsph, asph, axsph], lattice: [offset],
+       eos: [isothermal], v0: [30, 40], resolution: [4], t_end_v0: [4], half_length: [auto]}
+    - {name: fig2.2-alpha0, scheme: [sph, xsph], lattice: [offset], eos: [isothermal], v0: [1],
+       resolution: [6], t_end: [1], alpha: [0], epsilon: [1.0]}
+    - {name: fig2.2-alpha1, scheme: [sph, asph], lattice: [offset], eos: [isothermal], v0: [1],
+       resolution: [6], t_end: [1]}
+    - {name: fig2.4, scheme: [xsph], lattice: [offset], eos: [isothermal], v0: [5],
+       resolution: [6], t_end_v0: [2]}
+    - {name: fig2.5-long, scheme: [asph, axsph], lattice: [offset], eos: [isothermal], v0: [20],
+       resolution: [4], t_end_v0: [8], half_length: [auto]}
+    - {name: fig2.6, scheme: [asph], lattice: [cubic], eos: [isothermal], v0: [5],
+       resolution: [4], t_end_v0: [4], half_length: [auto]}
+    - {name: fig2.7, scheme: [asph], lattice: [unaligned], eos: [isothermal], v0: [5],
+       resolution: [4, 5, 6, 7], t_end_v0: [4], half_length: [auto]}
+    - {name: fig2.8, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
+       eos: [isothermal], v0: [1], resolution: [6], t_end: [1]}
+    - {name: fig2.9, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
+       eos: [isothermal], v0: [10], resolution: [8], t_end: [0.25]}
+    - {name: fig2.10, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
+       eos: [adiabatic], v0: [1], resolution: [6], t_end: [1]}
+    - {name: fig2.11, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
+       eos: [adiabatic], v0: [10], resolution: [6], t_end: [0.1]}
+    - {name: speed-mach2, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
+       eos: [isothermal], v0: [1], resolution: [4, 5, 6], t_end: [1],
+       integrator: [rk2, leapfrog], half_length: [auto]}
+    - {name: speed-mach20, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
+       eos: [isothermal], v0: [10], resolution: [4, 5, 6], t_end: [0.25],
+       integrator: [rk2, leapfrog], half_length: [auto]}
+    - {name: courant, scheme: [sph], lattice: [unaligned], eos: [isothermal], v0: [10],
+       resolution: [4], t_end: [0.25], integrator: [rk2, leapfrog],
+       courant: [0.3, 0.6, 1.2, 2.4, 4.8], force_factor: [0.25, 1000]}
+chapter2:
+  fig2_1_resolution: 8
+# Test-particle settling and SPH initial conditions of the disk (thesis Section 4.5) at 1e5
+# particles (the thesis settles 1e6 and draws 1e5 of them as Fig 4.2): ~15 s per settled run,
+# a few seconds per set of initial conditions on 2 cores.
+settle:
+  threads: 2
+  fig4_2_n: 100000
+ics:
+  threads: 2
+  sets:
+    - {name: T10, n: 100000, temperature: 10}
+    - {name: T50, n: 100000, temperature: 50}
+    - {name: T100, n: 100000, temperature: 100}
+    - {name: T1000, n: 100000, temperature: 1000}
+    - {name: T10000, n: 100000, temperature: 10000}
+    - {name: two-phase, n: 100000, two_phase: true}             # Section 6.1, 1e9 Msun
+    - {name: N2-T100, n: 100000, temperature: 100, n_arms: 2}     # Fig 4.8
+    - {name: N2-T10000, n: 100000, temperature: 10000, n_arms: 2}
+    # Chapter 4 convergence chart (results/figures/ch4_convergence.png): 50 K at 2.5e4 and 5e4
+    # particles beside T50 (1e5); the contrast and peak density at 100 Myr against N.
+    - {name: conv-T50-n25000, n: 25000, temperature: 50}
+    - {name: conv-T50-n50000, n: 50000, temperature: 50}
+disk:
+  # The SPH disk runs (Sections 4.5-4.6, 6.1) at 1e5 particles, a tenth of the thesis's 1e6:
+  # enough to show the spiral shocks, the temperature dependence of the arm contrast and the
+  # spurs of Chapter 4 (see the issue notes for the convergence check against N).
+  threads: 2
+  integrator: leapfrog
+  runs:
+    - {name: T10, ics: T10, temperature: 10, t_end: 100, snapshot_every: 10}
+    - {name: T50, ics: T50, temperature: 50, t_end: 300, snapshot_every: 10}
+    - {name: T100, ics: T100, temperature: 100, t_end: 200, snapshot_every: 10}
+    - {name: T1000, ics: T1000, temperature: 1000, t_end: 200, snapshot_every: 10}
+    - {name: T10000, ics: T10000, temperature: 10000, t_end: 200, snapshot_every: 10}
+    - {name: two-phase, ics: two-phase, two_phase: true, t_end: 200, snapshot_every: 10}
+    - {name: N2-T100, ics: N2-T100, temperature: 100, t_end: 100, snapshot_every: 10}
+    - {name: N2-T10000, ics: N2-T10000, temperature: 10000, t_end: 100, snapshot_every: 10}
+    # Chapter 4 analyses (workflow/rules/figures_ch4.smk): the convergence runs (100 Myr at
+    # 50 K, 2.5e4 and 5e4 particles) and T50 again to 120 Myr with a snapshot every 2 Myr, the
+    # particle tracks through the shock of Figs 4.11-4.13 and 4.22 (10 Myr apart the jump in
+    # L_z at the shock, a few Myr long, is missed).
+    - {name: conv-T50-n25000, ics: conv-T50-n25000, temperature: 50, t_end: 100, snapshot_every: 10}
+    - {name: conv-T50-n50000, ics: conv-T50-n50000, temperature: 50, t_end: 100, snapshot_every: 10}
+    - {name: T50-tracks, ics: T50, temperature: 50, t_end: 120, snapshot_every: 2}
+# Thesis Chapter 3 (Table 3.1, Figs 3.1-3.16) at 1e4 particles per run (the thesis: 2e5, and
+# 2e6 / 3e6 for the fractals); the random distributions with two seeds; the slope against N
+# for two scenes at 5e3, 1e4 and 2e4. All keys: workflow/schemas/config.schema.yaml.
+chapter3:
+  threads: 1
+  n: 10000
+  seeds: [1, 2]
+  convergence:
+    scenes: [sp-clumps0.1, sp-fractal2.2]
+    n: [5000, 10000, 20000]
+# H2 post-processed over the disk runs and the H2 figures of Chapters 5-6 (workflow/rules/h2.smk;
+# every key and its thesis default: workflow/schemas/config.schema.yaml). Each run at disk mass
+# x 1 and photodissociation x 1; the 50 K run swept over disk mass and photodissociation x {0.1,
+# 1, 10} (9 points, each its own target); the model choices (dust, column length, column lag,
+# sub-steps) on the 50 K run at 10 Myr and at 2 Myr snapshots; the fraction against N from the
+# Chapter 4 convergence runs. About a minute per 1e5-particle post-processing on 2 cores.
+h2:
+  threads: 2
+  model: {recombination_efficiency: 0.3, zeta_cr: 6.0e-18, zeta_diss0: 4.17e-11, dust: true,
+          column: scale-height, column_time: previous, substeps: 1}
+  runs: [T10, T50, T100, T1000, T10000, two-phase, N2-T100, N2-T10000]
+  sweeps:
+    - {name: mass-photo, run: T50, disk_mass_factor: [0.1, 1, 10],
+       photodissociation_factor: [0.1, 1, 10]}
+  variants:
+    runs: [T50, T50-tracks]
+    list:
+      - {name: no-dust, dust: false}
+      - {name: smoothing-length, column: smoothing-length}
+      - {name: current-column, column_time: current}
+      - {name: substeps-10, substeps: 10}
+      - {name: midpoint-10, column_time: midpoint, substeps: 10}
+  resolution_runs: [conv-T50-n25000, conv-T50-n50000, T50]
+  resolution_t_max: 100
+  figures:
+    single_run: T50
+    two_phase_run: two-phase
+    fig5_3_run: T50
+    fig5_7_times: [100, 290]
+    fig5_10_times: [100, 120, 140]
+# Figures and tables of the disk runs (thesis Chapter 4, Section 6.2 dynamics;
+# workflow/rules/figures_ch4.smk) from the runs of disk.runs at 1e5 particles (thesis: 1e6, 4e6
+# at 50 K, 6e6 two-phase). Each figure reads the snapshots nearest the thesis's times; the
+# tracks figures (4.11-4.13, 4.22) read T50-tracks (2 Myr apart); the convergence chart compares
+# 2.5e4, 5e4 and 1e5 particles at 50 K after 100 Myr.
+chapter4:
+  runs: {t10: T10, t50: T50, t100: T100, t1000: T1000, t10000: T10000, two_phase: two-phase,
+         n2_t100: N2-T100, n2_t10000: N2-T10000, tracks: T50-tracks}
+  convergence: [conv-T50-n25000, conv-T50-n50000, T50]
+  settled: 100000
+  threads: 2

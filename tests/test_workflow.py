@@ -18,7 +18,7 @@ REPO = Path(__file__).resolve().parents[1]
 SNAKEMAKE = Path(sys.executable).parent / "snakemake"
 # Every rule runs the pip-installed galsph, which a conda env or container would duplicate.
 ALLOWED_LINTS = {"Specify a conda environment or container for each rule."}
-VOLATILE = {"created", "wall_time_s"}  # provenance attributes that differ between two runs
+VOLATILE = {"created", "wall_time_s", "cpu_time_s"}  # attributes that differ between two runs
 
 
 def snakemake(*args, workdir, timeout=600):
@@ -26,11 +26,14 @@ def snakemake(*args, workdir, timeout=600):
                            *args], capture_output=True, text=True, timeout=timeout)
 
 
-def sweep_runs(configfile):
-    """The runs of every shock-tube sweep of a config: one dict per combination of values."""
+def sweep_runs(configfile, name=None):
+    """The runs of every shock-tube sweep of a config (or of the sweep `name`): one dict per
+    combination of values."""
     sweeps = yaml.safe_load(configfile.read_text())["shocktube"]["sweeps"]
     runs = []
     for sweep in sweeps:
+        if name is not None and sweep["name"] != name:
+            continue
         keys = [k for k in sweep if k != "name"]
         runs += [dict(zip(keys, values)) for values in itertools.product(*map(sweep.get, keys))]
     return runs
@@ -60,11 +63,18 @@ def run_of(attrs):
 
 
 def test_smoke_run_matches_direct_call(tmp_path):
+    """The runs of the `smoke` sweep equal the stage function called directly (the Chapter 2
+    sweeps of smoke.yaml are tested in test_workflow_chapter2.py)."""
     configfile = REPO / "config" / "smoke.yaml"
-    result = snakemake("--cores", "2", "--configfile", str(configfile), workdir=tmp_path)
+    runs = sweep_runs(configfile, "smoke")
+    floats = {"v0", "t_end"}
+    targets = ["results/shocktube/smoke/" + "_".join(
+        f"{k}~{float(v) if k in floats else v}" for k, v in run.items()) + ".nc" for run in runs]
+    result = snakemake(*targets, "--cores", "2", "--configfile", str(configfile),
+                       workdir=tmp_path)
     assert result.returncode == 0, result.stderr
     outputs = sorted((tmp_path / "results" / "shocktube").glob("*/*.nc"))
-    assert len(outputs) == len(sweep_runs(configfile))
+    assert len(outputs) == len(runs)
     threads = yaml.safe_load(configfile.read_text())["shocktube"]["threads"]
     stable = lambda attrs: {k: v for k, v in attrs.items() if k not in VOLATILE}  # noqa: E731
     done = []
@@ -77,4 +87,4 @@ def test_smoke_run_matches_direct_call(tmp_path):
             assert stable(ds.attrs) == stable(direct.attrs)
     finally:
         numba.set_num_threads(numba.config.NUMBA_NUM_THREADS)
-    assert sorted(done) == sorted(map(run_of, sweep_runs(configfile)))
+    assert sorted(done) == sorted(map(run_of, runs))

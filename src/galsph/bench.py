@@ -2,6 +2,7 @@
 
     python -m galsph.bench --case {uniform,clumped} --n N --threads T --out FILE.csv
     python -m galsph.bench --grid --out FILE.csv      # the standard set, one process per row
+    python -m galsph.bench --disk --n N --temperature T --threads T --out FILE.csv
 
 One "particle update" is one density and one force evaluation of one particle.  Each row times
 `--repeats` evaluations of every particle (global timestep) after a warm-up evaluation, so numba
@@ -14,6 +15,12 @@ Cases, both 3D isothermal (c_s = 1) in a periodic unit box with hfact = 1.2 (~57
 
 Peak memory per particle is the growth of the process's peak resident set, after the warm-up,
 divided by N; the CSV also records the machine and the galsph version.
+
+`--disk` times the disk runs of thesis Chapter 4 instead: N test particles settled in the
+spiral potential, 3D initial conditions at temperature T (`galsph settle`, `galsph ics`), a
+`--warm-myr` start (default 10 Myr, so the spiral shocks have formed) and then `--myr` timed
+Myr (default 10): wall time per simulated Myr, the time of each pass, the particle updates per
+particle per Myr and the occupancy of the timestep bins.
 """
 import argparse
 import csv
@@ -31,6 +38,10 @@ CASES = ("uniform", "clumped")
 COLUMNS = ("case", "n", "threads", "repeats", "neighbours_mean", "h_ratio", "updates_per_s",
            "bytes_per_particle", "t_neighbours_s", "t_density_s", "t_force_s", "t_integrate_s",
            "t_evaluation_s", "cpu", "galsph_version", "git_commit")
+DISK_COLUMNS = ("n", "temperature", "threads", "integrator", "warm_myr", "myr", "s_per_myr",
+                "updates_per_particle_per_myr", "updates_per_s", "bytes_per_particle",
+                "t_neighbours_s", "t_density_s", "t_force_s", "t_integrate_s", "rebuilds",
+                "bins", "cpu", "galsph_version", "git_commit")
 GRID = [("uniform", 10_000, 1), ("uniform", 10_000, 2), ("uniform", 100_000, 1),
         ("uniform", 100_000, 2), ("uniform", 1_000_000, 1), ("uniform", 1_000_000, 2),
         ("clumped", 100_000, 1), ("clumped", 100_000, 2)]
@@ -109,12 +120,53 @@ def run_case(case, n, threads, repeats=5):
             "galsph_version": __version__, "git_commit": git_commit()}
 
 
-def append_row(path, row):
+def run_disk_case(n, temperature, threads, integrator="leapfrog", warm_myr=10.0, myr=10.0):
+    """Benchmark a disk run (see the module docstring); returns a dict with DISK_COLUMNS."""
+    import numba
+
+    from . import __version__, units
+    from .experiments.disk import setup_disk
+    from .experiments.disk_ics import make_disk_ics
+    from .experiments.settle import run_settle
+    from .io import git_commit
+
+    numba.set_num_threads(threads)
+    ics = make_disk_ics(run_settle(n, threads=threads), temperature=temperature,
+                        threads=threads)
+    every = warm_myr + myr
+    sim, _ = setup_disk(ics, temperature=temperature, snapshot_every=every,
+                        integrator=integrator)
+    steps = round(every / (sim.params.dt_max * units.KPC_PER_KMS_IN_MYR))
+    warm_steps = max(1, round(steps * warm_myr / every))
+    sim.advance_to(warm_steps * sim.params.dt_max)
+    base_rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+    for key in sim.timers:
+        sim.timers[key] = 0.0
+    updates0, rebuilds0, t0 = sim.particle_updates, sim.n_rebuilds, sim.time
+    start = time.perf_counter()
+    sim.advance_to(steps * sim.params.dt_max)
+    wall = time.perf_counter() - start
+    timed_myr = (sim.time - t0) * units.KPC_PER_KMS_IN_MYR
+    updates = sim.particle_updates - updates0
+    peak_rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+    return {"n": sim.n, "temperature": temperature, "threads": threads,
+            "integrator": integrator, "warm_myr": round(warm_myr, 3),
+            "myr": round(timed_myr, 3), "s_per_myr": round(wall / timed_myr, 4),
+            "updates_per_particle_per_myr": round(updates / sim.n / timed_myr, 3),
+            "updates_per_s": round(updates / wall),
+            "bytes_per_particle": round(max(peak_rss - base_rss, 0) / sim.n),
+            **{f"t_{key}_s": round(val / timed_myr, 4) for key, val in sim.timers.items()},
+            "rebuilds": sim.n_rebuilds - rebuilds0,
+            "bins": " ".join(str(int(c)) for c in sim.bin_histogram()),
+            "cpu": _cpu_name(), "galsph_version": __version__, "git_commit": git_commit()}
+
+
+def append_row(path, row, columns=COLUMNS):
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     new = not path.exists() or path.stat().st_size == 0
     with path.open("a", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=COLUMNS)
+        writer = csv.DictWriter(f, fieldnames=columns)
         if new:
             writer.writeheader()
         writer.writerow(row)
@@ -129,6 +181,12 @@ def main(argv=None):
     parser.add_argument("--repeats", type=int, default=5, help="timed evaluations")
     parser.add_argument("--grid", action="store_true",
                         help="run the standard grid of cases, each in its own process")
+    parser.add_argument("--disk", action="store_true",
+                        help="time a disk run of Chapter 4 instead (per-pass times are per Myr)")
+    parser.add_argument("--temperature", type=float, default=50.0, help="disk gas (K)")
+    parser.add_argument("--integrator", choices=("leapfrog", "rk2"), default="leapfrog")
+    parser.add_argument("--warm-myr", type=float, default=10.0, help="untimed start (Myr)")
+    parser.add_argument("--myr", type=float, default=10.0, help="timed disk run (Myr)")
     parser.add_argument("--out", required=True, help="CSV file to append rows to")
     args = parser.parse_args(argv)
     if args.n < 100:
@@ -141,6 +199,14 @@ def main(argv=None):
                    "--threads", str(threads), "--repeats", str(args.repeats), "--out", args.out]
             print(" ".join(cmd[1:]), flush=True)
             subprocess.run(cmd, check=True, env=dict(os.environ))
+        return 0
+    if args.disk:
+        if not (args.temperature > 0 and args.myr > 0 and args.warm_myr >= 0):
+            parser.error("--temperature and --myr must be > 0, --warm-myr >= 0")
+        row = run_disk_case(args.n, args.temperature, args.threads, args.integrator,
+                            args.warm_myr, args.myr)
+        append_row(args.out, row, DISK_COLUMNS)
+        print(", ".join(f"{k}={row[k]}" for k in DISK_COLUMNS[:16]))
         return 0
     row = run_case(args.case, args.n, args.threads, args.repeats)
     append_row(args.out, row)

@@ -24,18 +24,21 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"galsph: error: {message}\n")
 
 
-def _checked_output(parser, path):
-    """Fail unless `path` is a .nc file whose directory exists or can be created."""
+_KINDS = {".nc": "a netCDF file", ".csv": "a CSV table", ".png": "a PNG figure"}
+
+
+def _checked_output(parser, path, suffix=".nc", flag="--out"):
+    """Fail unless `path` ends in `suffix` and its directory exists or can be created."""
     out = Path(path)
-    if out.suffix != ".nc":
-        parser.error(f"--out {path}: the output must be a netCDF file ending in .nc")
+    if out.suffix != suffix:
+        parser.error(f"{flag} {path}: the output must be {_KINDS[suffix]} ending in {suffix}")
     if out.is_dir():
-        parser.error(f"--out {path}: is a directory")
+        parser.error(f"{flag} {path}: is a directory")
     parent = out.parent.absolute()
     while not parent.exists():
         parent = parent.parent
     if not parent.is_dir() or not os.access(parent, os.W_OK | os.X_OK):
-        parser.error(f"--out {path}: cannot create files under {parent}")
+        parser.error(f"{flag} {path}: cannot create files under {parent}")
     return out
 
 
@@ -66,9 +69,33 @@ def _with_yaml(argv, path, parser):
     return [argv[0], *tokens, *argv[1:]]
 
 
+def _set_threads(parser, threads):
+    """Set numba's thread count from --threads (None leaves it), or fail with one line."""
+    from galsph.errors import InputError
+    from galsph.parallel import set_threads
+
+    try:
+        set_threads(threads)
+    except InputError as err:
+        parser.error(str(err).replace(f"threads={threads!r}", f"--threads {threads}"))
+
+
 # --- shocktube: thesis Section 2.3 --------------------------------------------------------------
 
 _SHOCKTUBE_REQUIRED = ("scheme", "lattice", "eos", "v0", "resolution", "t_end", "out")
+
+
+def _half_length(text):
+    """--half-length: 'auto' or a finite number."""
+    if text == "auto":
+        return text
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is neither a number nor 'auto'") from None
+    if not math.isfinite(value) or value <= 0:
+        raise argparse.ArgumentTypeError(f"{text!r} must be a positive length or 'auto'")
+    return value
 
 
 def _add_shocktube(subparsers):
@@ -102,6 +129,24 @@ def _add_shocktube(subparsers):
     sph.add_argument("--integrator", choices=["rk2", "leapfrog"])
     sph.add_argument("--timestepping", choices=["individual", "global"])
     sph.add_argument("--courant", type=float, metavar="C", help="Courant factor")
+    sph.add_argument("--force-factor", type=float, metavar="F",
+                     help="factor f of the force criterion dt = f sqrt(h/|a|) (default 0.25)")
+    box = p.add_argument_group("box and physics")
+    box.add_argument("--half-length", type=_half_length, metavar="L|auto",
+                     help="the box is -L < x < L (default 4, the thesis's); 'auto': the "
+                     "shortest L >= 4 keeping the inflow boundaries clear of the shock until "
+                     "--t-end")
+    box.add_argument("--pressure-free", action=argparse.BooleanOptionalAction,
+                     help="isothermal gas without pressure (with --alpha 0: free streaming, "
+                     "the layer-count calibration of Section 2.4)")
+    hist = p.add_argument_group("history (max alpha, layers past x = 0, shock density "
+                                "against time)")
+    hist.add_argument("--history", metavar="FILE.nc", help="also write the history here")
+    hist.add_argument("--history-samples", type=int, default=100, metavar="N",
+                      help="evenly spaced sample times (default 100)")
+    hist.add_argument("--on-guard", choices=["fail", "record"], default="fail",
+                      help="fail (exit 1, nothing written) or record: write the state when an "
+                      "engine guard tripped, with status=guard in both files (needs --history)")
     p.add_argument("--threads", type=int, metavar="N", help="numba threads")
     p.add_argument("--checkpoint-dir", metavar="DIR",
                    help="write checkpoints here and resume from the latest one found")
@@ -126,35 +171,776 @@ def _run_shocktube(args):
         p.error(f"--resolution {args.resolution}: must be an integer >= 2")
     if not (math.isfinite(args.t_end) and args.t_end > 0):
         p.error(f"--t-end {args.t_end}: must be a finite number > 0")
-    if args.threads is not None and args.threads < 1:
-        p.error(f"--threads {args.threads}: must be >= 1")
     if not args.checkpoint_every > 0:
         p.error(f"--checkpoint-every {args.checkpoint_every}: must be > 0")
+    if args.history is None and args.on_guard == "record":
+        p.error("--on-guard record: needs --history (the guard is recorded there)")
+    if args.history is not None and args.checkpoint_dir is not None:
+        p.error("--history: cannot be combined with --checkpoint-dir (a resumed run would "
+                "miss the history before the checkpoint)")
+    if args.history_samples < 1:
+        p.error(f"--history-samples {args.history_samples}: must be >= 1")
     out = _checked_output(p, args.out)
+    history_out = (_checked_output(p, args.history, flag="--history")
+                   if args.history is not None else None)
+    if history_out is not None and history_out.absolute() == out.absolute():
+        p.error(f"--history {args.history}: is the same file as --out")
 
-    import numba
+    _set_threads(p, args.threads)
 
     from galsph.errors import InputError, SimulationError
-    from galsph.experiments.shocktube import run_shocktube
+    from galsph.experiments.shocktube import run_shocktube, run_shocktube_history
     from galsph.io import write_dataset
 
-    if args.threads is not None:
-        if args.threads > numba.config.NUMBA_NUM_THREADS:
-            p.error(f"--threads {args.threads}: more than the {numba.config.NUMBA_NUM_THREADS} "
-                    "threads numba was started with (NUMBA_NUM_THREADS)")
-        numba.set_num_threads(args.threads)
     params = {k: getattr(args, k) for k in (
         "scheme", "lattice", "eos", "v0", "resolution", "t_end", "alpha", "beta", "epsilon",
         "source_factor", "alpha_init", "alpha_star", "integrator", "timestepping", "courant",
         "threads", "checkpoint_dir", "checkpoint_every")}
     params["progress"] = sys.stderr.isatty() if args.progress is None else args.progress
+    for name in ("half_length", "force_factor"):
+        if getattr(args, name) is not None:
+            params[name] = getattr(args, name)
+    if args.pressure_free:
+        params["pressure_free"] = True
+    history = None
     try:
-        ds = run_shocktube(**params)
+        if history_out is None:
+            ds = run_shocktube(**params)
+        else:
+            del params["checkpoint_dir"], params["checkpoint_every"]
+            ds, history = run_shocktube_history(
+                **params, samples=args.history_samples,
+                on_guard="record" if args.on_guard == "record" else "raise")
     except InputError as err:
         p.error(str(err))
     except SimulationError as err:
         print(f"galsph: simulation failed: {err}", file=sys.stderr)
         return 1
+    write_dataset(ds, out)
+    log.info("wrote %s", out)
+    if history is not None:
+        write_dataset(history, history_out)
+        log.info("wrote %s (status %s)", history_out, history.attrs["status"])
+    return 0
+
+
+# --- chapter2: tables and figures of thesis Chapter 2 -------------------------------------------
+
+_CH2_TABLES = ("table2_1", "table2_2", "table2_3", "table2_4", "penetration_calibration")
+
+
+def _ch2_figures():
+    from galsph.plots.ch2 import FIGURES
+
+    return tuple(FIGURES)
+
+
+def _add_chapter2(subparsers):
+    p = subparsers.add_parser(
+        "chapter2",
+        help="a table or figure of thesis Chapter 2 from shock-tube runs",
+        description="Build one table (CSV) or figure (PNG, with the CSV of what it plots beside "
+        "it) of thesis Chapter 2 from the snapshots and histories of `galsph shocktube` runs. "
+        "Tables: " + ", ".join(_CH2_TABLES) + "; figures: fig2_1 ... fig2_11, "
+        "ch2_speed_accuracy, ch2_penetration_mach, ch2_courant, ch2_source_term.",
+    )
+    p.add_argument("product", metavar="PRODUCT", help="table or figure name")
+    p.add_argument("--out", required=True, metavar="FILE",
+                   help="output: .csv for a table, .png for a figure; further CSVs (the cells "
+                   "of a table, the numbers behind a figure) go beside it as <stem>_<what>.csv")
+    p.add_argument("--snapshots", nargs="*", default=[], metavar="RUN.nc",
+                   help="final snapshots of the runs")
+    p.add_argument("--histories", nargs="*", default=[], metavar="HISTORY.nc",
+                   help="histories of the runs (galsph shocktube --history)")
+    p.add_argument("--window", type=float, default=1.0, metavar="W",
+                   help="L1 error window |x| < W (ch2_speed_accuracy, ch2_courant; default 1)")
+    p.add_argument("--resolution", type=int, default=8, metavar="PPL",
+                   help="lattice resolution of fig2_1 and of the calibration (default 8)")
+    p.set_defaults(run=_run_chapter2, parser=p)
+
+
+def _run_chapter2(args):
+    p = args.parser
+    tables, figures = _CH2_TABLES, _ch2_figures()
+    if args.product not in tables + figures:
+        p.error(f"{args.product!r}: unknown product, choose from {', '.join(tables + figures)}")
+    _finite_number(p, "--window", args.window, 0.0)
+    if args.resolution < 2:
+        p.error(f"--resolution {args.resolution}: must be an integer >= 2")
+    out = _checked_output(p, args.out, ".csv" if args.product in tables else ".png")
+
+    from galsph.errors import InputError
+    from galsph.experiments import chapter2
+    from galsph.io import atomic_write, read_dataset
+
+    try:
+        snapshots = [read_dataset(f) for f in args.snapshots]
+        histories = [read_dataset(f) for f in args.histories]
+        if args.product in tables:
+            if args.product == "penetration_calibration":
+                frames = {"": chapter2.free_streaming_calibration(histories, args.resolution)}
+            else:
+                table, cells = chapter2.penetration_table(
+                    args.product.replace("_", "."), histories)
+                frames = {"": table, "cells": cells}
+            fig = None
+        else:
+            from galsph.plots.ch2 import FIGURES, save_figure
+
+            options = {"fig2_1": {"resolution": args.resolution},
+                       "ch2_speed_accuracy": {"window": args.window},
+                       "ch2_courant": {"window": args.window}}.get(args.product, {})
+            fig, frames = FIGURES[args.product](snapshots, histories, **options)
+    except InputError as err:
+        p.error(str(err))
+    if fig is not None:
+        save_figure(fig, out)
+    for name, frame in frames.items():
+        path = out.with_name(out.stem + (f"_{name}" if name else "") + ".csv")
+        with atomic_write(path) as tmp:
+            frame.to_csv(tmp, index=False, float_format="%.6g")
+        log.info("wrote %s", path)
+    if fig is not None:
+        log.info("wrote %s", out)
+    return 0
+
+
+# --- settle and ics: thesis Section 4.5 ----------------------------------------------------------
+
+def _finite_number(parser, flag, value, minimum=None, strict=True):
+    """Fail unless value is finite and (strictly) above minimum."""
+    ok = math.isfinite(value) and (minimum is None or (value > minimum if strict
+                                                        else value >= minimum))
+    if not ok:
+        bound = "" if minimum is None else f" {'>' if strict else '>='} {minimum:g}"
+        parser.error(f"{flag} {value}: must be a finite number{bound}")
+
+
+def _add_settle(subparsers):
+    p = subparsers.add_parser(
+        "settle",
+        help="test-particle settling of the disk (thesis Section 4.5, Fig 4.2)",
+        description="Place N test particles uniformly between two radii on clockwise circular "
+        "orbits of the disk + halo potential, let them move without pressure in the full "
+        "potential (with the spiral) from t = -T to t = 0, and write them at t = 0 as netCDF.",
+    )
+    p.add_argument("--n", type=int, required=True, metavar="N", help="number of test particles")
+    p.add_argument("--out", required=True, metavar="SETTLED.nc", help="output netCDF file")
+    p.add_argument("--seed", type=int, default=1, help="random seed (default 1)")
+    p.add_argument("--t-settle", type=float, metavar="MYR",
+                   help="settling time (default: two circular orbits at the middle radius, "
+                   "387 Myr for the thesis potential)")
+    p.add_argument("--spiral-ramp", type=float, metavar="MYR",
+                   help="time over which the spiral grows to full strength (default: one "
+                   "circular orbit at the middle radius; 0: at once)")
+    p.add_argument("--dt", type=float, default=1.0, metavar="MYR",
+                   help="leapfrog step (default 1 Myr)")
+    p.add_argument("--r-in", type=float, default=5.0, metavar="KPC", help="inner radius (5)")
+    p.add_argument("--r-out", type=float, default=10.0, metavar="KPC", help="outer radius (10)")
+    p.add_argument("--n-arms", type=int, metavar="N", help="spiral arms (thesis: 4; Fig 4.8: 2)")
+    p.add_argument("--halo", action=argparse.BooleanOptionalAction, default=True,
+                   help="include the halo of eq 4.11 (default: yes)")
+    p.add_argument("--spiral", action=argparse.BooleanOptionalAction, default=True,
+                   help="include the spiral of eq 4.12 (default: yes)")
+    p.add_argument("--threads", type=int, metavar="N", help="numba threads")
+    p.add_argument("--progress", action=argparse.BooleanOptionalAction,
+                   help="show a progress bar (default: when stderr is a terminal)")
+    p.set_defaults(run=_run_settle, parser=p)
+
+
+def _run_settle(args):
+    p = args.parser
+    if args.n < 1:
+        p.error(f"--n {args.n}: the number of particles must be >= 1")
+    if args.seed < 0:
+        p.error(f"--seed {args.seed}: must be >= 0")
+    if args.t_settle is not None:
+        _finite_number(p, "--t-settle", args.t_settle, 0.0, strict=False)
+    if args.spiral_ramp is not None:
+        _finite_number(p, "--spiral-ramp", args.spiral_ramp, 0.0, strict=False)
+    _finite_number(p, "--dt", args.dt, 0.0)
+    _finite_number(p, "--r-in", args.r_in, 0.0)
+    _finite_number(p, "--r-out", args.r_out, args.r_in)
+    if args.n_arms is not None and args.n_arms < 1:
+        p.error(f"--n-arms {args.n_arms}: must be >= 1")
+    _set_threads(p, args.threads)
+    out = _checked_output(p, args.out)
+
+    from galsph.errors import InputError
+    from galsph.experiments.settle import run_settle
+    from galsph.io import write_dataset
+
+    potential = {"halo": args.halo, "spiral": args.spiral}
+    if args.n_arms is not None:
+        potential["n_arms"] = args.n_arms
+    try:
+        ds = run_settle(args.n, seed=args.seed, t_settle=args.t_settle,
+                        spiral_ramp=args.spiral_ramp, dt=args.dt,
+                        r_in=args.r_in, r_out=args.r_out, potential=potential,
+                        threads=args.threads,
+                        progress=sys.stderr.isatty() if args.progress is None else args.progress)
+    except InputError as err:
+        p.error(str(err))
+    write_dataset(ds, out)
+    log.info("wrote %s (%d particles settled for %.1f Myr)", out, args.n, ds.attrs["t_settle"])
+    return 0
+
+
+def _add_ics(subparsers):
+    p = subparsers.add_parser(
+        "ics",
+        help="3D SPH initial conditions of the disk from settled particles (Section 4.5)",
+        description="Turn settled test particles into 3D SPH initial conditions: Gaussian "
+        "heights, velocity dispersions of a fraction of the orbital speed, equal masses and a "
+        "temperature (one value, or the two-phase medium of Section 6.1).",
+    )
+    p.add_argument("--settled", required=True, metavar="SETTLED.nc",
+                   help="output of `galsph settle`")
+    p.add_argument("--out", required=True, metavar="ICS.nc", help="output netCDF file")
+    gas = p.add_mutually_exclusive_group(required=True)
+    gas.add_argument("--temperature", type=float, metavar="K", help="one temperature for all")
+    gas.add_argument("--two-phase", action="store_true",
+                     help="half the particles cold, half warm, at random (Section 6.1)")
+    p.add_argument("--cold-temperature", type=float, default=100.0, metavar="K",
+                   help="two-phase: cold temperature (100 K)")
+    p.add_argument("--warm-temperature", type=float, default=1e4, metavar="K",
+                   help="two-phase: warm temperature (1e4 K)")
+    p.add_argument("--disk-mass", type=float, metavar="MSUN",
+                   help="total gas mass (default 5e8 Msun; 1e9 with --two-phase)")
+    p.add_argument("--seed", type=int, default=1, help="random seed (default 1)")
+    p.add_argument("--scale-height", type=float, default=0.1, metavar="KPC",
+                   help="standard deviation of the Gaussian heights (0.1 kpc)")
+    p.add_argument("--dispersion", type=float, default=0.025, metavar="FRACTION",
+                   help="velocity dispersion as a fraction of the orbital speed (0.025)")
+    p.add_argument("--threads", type=int, default=1, metavar="N",
+                   help="threads of the neighbour search (default 1)")
+    p.set_defaults(run=_run_ics, parser=p)
+
+
+def _run_ics(args):
+    p = args.parser
+    if args.temperature is not None:
+        _finite_number(p, "--temperature", args.temperature, 0.0)
+    _finite_number(p, "--cold-temperature", args.cold_temperature, 0.0)
+    _finite_number(p, "--warm-temperature", args.warm_temperature, 0.0)
+    if args.disk_mass is not None:
+        _finite_number(p, "--disk-mass", args.disk_mass, 0.0)
+    if args.seed < 0:
+        p.error(f"--seed {args.seed}: must be >= 0")
+    _finite_number(p, "--scale-height", args.scale_height, 0.0)
+    _finite_number(p, "--dispersion", args.dispersion, 0.0, strict=False)
+    if args.threads < 1:
+        p.error(f"--threads {args.threads}: must be >= 1")
+    out = _checked_output(p, args.out)
+    if Path(args.settled).absolute() == out.absolute():
+        p.error(f"--out {args.out}: would overwrite the --settled input")
+
+    from galsph.errors import InputError
+    from galsph.experiments.disk_ics import check_settled, make_disk_ics
+    from galsph.io import read_dataset, write_dataset
+
+    try:
+        settled = read_dataset(args.settled)
+        check_settled(settled)
+    except InputError as err:
+        p.error(f"--settled {args.settled}: {err}".replace("\n", " "))
+    try:
+        ds = make_disk_ics(settled, seed=args.seed, temperature=args.temperature,
+                           two_phase=args.two_phase, cold_temperature=args.cold_temperature,
+                           warm_temperature=args.warm_temperature, disk_mass=args.disk_mass,
+                           scale_height=args.scale_height, dispersion=args.dispersion,
+                           threads=args.threads)
+    except InputError as err:
+        p.error(str(err))
+    write_dataset(ds, out)
+    log.info("wrote %s (%d particles)", out, ds.sizes["particle"])
+    return 0
+
+
+# --- chapter 3: the velocity dispersion of shocked gas (thesis Sections 3.2-3.3) -------------
+
+
+def _scenes():
+    from galsph.experiments.chapter3 import OBLIQUE, TABLE_3_1
+
+    return [row[0] for row in TABLE_3_1] + list(OBLIQUE)
+
+
+def _add_ch3_run(subparsers):
+    p = subparsers.add_parser(
+        "ch3-run",
+        help="one shock of thesis Chapter 3 (Table 3.1 row or oblique shock)",
+        description="Set up one Chapter 3 scene (uniform, clumpy, nested or fractal gas in a "
+        "shock tube or the sinusoidal potential of eq 3.1), settle it if it has constant-pressure "
+        "boundaries, run it and write its snapshots t<time>.nc (t = 0 after settling) into "
+        "--out-dir. The folder appears only when the run is complete; a killed run resumes from "
+        "the checkpoints kept beside it in .<name>.partial/.",
+    )
+    p.add_argument("--scene", required=True, metavar="SCENE", help="one of: " + ", ".join(_scenes()))
+    p.add_argument("--n", type=int, required=True, metavar="N", help="about how many particles")
+    p.add_argument("--seed", type=int, default=1, help="random seed of the distribution (1)")
+    p.add_argument("--out-dir", required=True, metavar="DIR", help="run folder to create")
+    p.add_argument("--times", type=float, nargs="+", metavar="T",
+                   help="output times (multiples of 0.05; default: the scene's)")
+    p.add_argument("--alpha", type=float, help="viscosity alpha (default: the scene's)")
+    p.add_argument("--beta", type=float, help="viscosity beta (default: the scene's)")
+    p.add_argument("--settle-crossings", type=float, default=2.0, metavar="C",
+                   help="settling time in sound crossings of the clump radius (2)")
+    p.add_argument("--settle-segments", type=int, default=8, metavar="K",
+                   help="velocity resets while settling (8)")
+    p.add_argument("--threads", type=int, metavar="N", help="numba threads")
+    p.add_argument("--checkpoint-every", type=float, default=600.0, metavar="SECONDS",
+                   help="wall-clock seconds between checkpoints (600)")
+    p.add_argument("--progress", action=argparse.BooleanOptionalAction,
+                   help="show a progress bar (default: when stderr is a terminal)")
+    p.set_defaults(run=_run_ch3_run, parser=p)
+
+
+def _run_ch3_run(args):
+    import shutil
+
+    p = args.parser
+    if args.scene not in _scenes():
+        p.error(f"--scene {args.scene}: unknown scene, choose from {', '.join(_scenes())}")
+    if args.n < 100:
+        p.error(f"--n {args.n}: must be an integer >= 100")
+    if args.seed < 0:
+        p.error(f"--seed {args.seed}: must be >= 0")
+    for t in args.times or []:
+        _finite_number(p, "--times", t, 0.0)
+    for flag in ("alpha", "beta"):
+        if getattr(args, flag) is not None:
+            _finite_number(p, f"--{flag}", getattr(args, flag), 0.0, strict=False)
+    _finite_number(p, "--settle-crossings", args.settle_crossings, 0.0)
+    if args.settle_segments < 1:
+        p.error(f"--settle-segments {args.settle_segments}: must be >= 1")
+    _finite_number(p, "--checkpoint-every", args.checkpoint_every, 0.0)
+    out = Path(args.out_dir)
+    if out.exists() and not out.is_dir():
+        p.error(f"--out-dir {args.out_dir}: exists and is not a folder")
+    parent = out.absolute().parent
+    while not parent.exists():
+        parent = parent.parent
+    if not os.access(parent, os.W_OK | os.X_OK):
+        p.error(f"--out-dir {args.out_dir}: cannot create folders under {parent}")
+    _set_threads(p, args.threads)
+
+    from galsph.errors import InputError, SimulationError
+    from galsph.experiments.chapter3 import run_scene
+    from galsph.io import write_dataset
+
+    partial = out.with_name(f".{out.name}.partial")
+    partial.mkdir(parents=True, exist_ok=True)
+
+    def snapshot(ds):
+        path = write_dataset(ds, partial / f"t{ds.attrs['time']:.3f}.nc")
+        log.info("wrote %s (%d particle updates, %.0f s)", path, ds.attrs["particle_updates"],
+                 ds.attrs["wall_time_s"])
+
+    try:
+        run_scene(args.scene, args.n, args.seed, snapshot, threads=args.threads,
+                  progress=sys.stderr.isatty() if args.progress is None else args.progress,
+                  alpha=args.alpha, beta=args.beta, times=args.times,
+                  settle_crossings=args.settle_crossings, settle_segments=args.settle_segments,
+                  checkpoint_dir=partial / "checkpoints",
+                  checkpoint_every=args.checkpoint_every)
+    except InputError as err:
+        shutil.rmtree(partial, ignore_errors=True)
+        p.error(str(err))
+    except SimulationError as err:
+        print(f"galsph: simulation failed: {err}", file=sys.stderr)
+        return 1
+    shutil.rmtree(partial / "checkpoints", ignore_errors=True)
+    if out.exists():
+        shutil.rmtree(out)
+    partial.rename(out)
+    log.info("wrote %s", out)
+    return 0
+
+
+def _add_dispersion(subparsers):
+    p = subparsers.add_parser(
+        "dispersion",
+        help="velocity dispersion against size of a finished ch3-run (Section 3.2.4)",
+        description="Measure sigma(r) of the shocked gas in spheres centred on the densest "
+        "shocked particles, for every snapshot after t = 0 of "
+        "a `galsph ch3-run` folder (or those of --times), and write one CSV row per time, "
+        "velocity component and size.",
+    )
+    p.add_argument("--run-dir", required=True, metavar="DIR", help="folder of a ch3-run")
+    p.add_argument("--out", required=True, metavar="FILE.csv", help="output CSV table")
+    p.add_argument("--times", type=float, nargs="+", metavar="T", help="only these snapshots")
+    p.add_argument("--size-min", type=float, default=0.01, metavar="R", help="smallest r (0.01)")
+    p.add_argument("--size-max", type=float, default=1.0, metavar="R", help="largest r (1)")
+    p.add_argument("--n-sizes", type=int, default=15, metavar="K",
+                   help="sizes, log-spaced (15)")
+    p.add_argument("--max-regions", type=int, default=50, metavar="K",
+                   help="regions per size at most (50)")
+    p.add_argument("--min-particles", type=int, default=10, metavar="K",
+                   help="shocked particles a region needs to count (10)")
+    p.add_argument("--selection", choices=["energy", "density"], default="energy",
+                   help="shocked gas: specific energy changed by >= TOL x v0^2/2 (default), or "
+                   "the thesis's literal rule, denser than the densest pre-shock gas")
+    p.add_argument("--tolerance", type=float, default=0.1, metavar="TOL",
+                   help="energy change that marks gas as shocked, in units of v0^2/2 (0.1)")
+    p.add_argument("--los-step", type=float, metavar="DEG",
+                   help="also the line-of-sight projections at 0, DEG, 2 DEG, ... < 360 degrees "
+                   "in the xy plane (Fig 3.10)")
+    p.add_argument("--threads", type=int, metavar="N", help="numba threads")
+    p.set_defaults(run=_run_dispersion, parser=p)
+
+
+def _run_dispersion(args):
+    p = args.parser
+    run_dir = Path(args.run_dir)
+    if not run_dir.is_dir():
+        p.error(f"--run-dir {args.run_dir}: no such folder")
+    _finite_number(p, "--size-min", args.size_min, 0.0)
+    _finite_number(p, "--size-max", args.size_max, args.size_min)
+    if args.n_sizes < 2:
+        p.error(f"--n-sizes {args.n_sizes}: must be >= 2")
+    if args.max_regions < 1:
+        p.error(f"--max-regions {args.max_regions}: must be >= 1")
+    if args.min_particles < 2:
+        p.error(f"--min-particles {args.min_particles}: must be >= 2")
+    if args.los_step is not None:
+        _finite_number(p, "--los-step", args.los_step, 0.0)
+    _finite_number(p, "--tolerance", args.tolerance, 0.0)
+    out = _checked_output(p, args.out, ".csv")
+    initial_path = run_dir / "t0.000.nc"
+    if not initial_path.is_file():
+        p.error(f"--run-dir {args.run_dir}: no t0.000.nc (not a finished ch3-run folder)")
+    found = {float(f.stem[1:]): f for f in run_dir.glob("t*.nc")
+             if f.stem[1:].replace(".", "", 1).isdigit()}
+    times = sorted(t for t in found if t > 0) if args.times is None else args.times
+    missing = [t for t in times if round(t, 3) not in found]
+    if missing:
+        p.error(f"--times: no snapshot at t = {missing[0]:g} in {args.run_dir}")
+    if not times:
+        p.error(f"--run-dir {args.run_dir}: no snapshot after t = 0")
+    _set_threads(p, args.threads)
+
+    import numpy as np
+
+    from galsph.errors import InputError
+    from galsph.experiments.chapter3 import measure_dispersion
+    from galsph.io import atomic_write, read_dataset
+
+    try:
+        initial = read_dataset(initial_path)
+        snapshots = [read_dataset(found[round(t, 3)]) for t in times]
+        for ds in [initial, *snapshots]:
+            if ds.attrs.get("experiment") != "chapter3":
+                raise InputError(f"{args.run_dir}: not a ch3-run snapshot")
+    except InputError as err:
+        p.error(str(err))
+    angles = (np.arange(0.0, 360.0 - 1e-9, args.los_step) if args.los_step is not None
+              else ())
+    sizes = np.logspace(np.log10(args.size_min), np.log10(args.size_max), args.n_sizes)
+    try:
+        table = measure_dispersion(initial, snapshots, sizes, angles, args.max_regions,
+                                   args.min_particles, args.selection, args.tolerance)
+    except InputError as err:
+        p.error(str(err))
+    with atomic_write(out) as tmp:
+        table.to_csv(tmp, index=False, float_format="%.6g")
+    log.info("wrote %s (%d rows)", out, len(table))
+    return 0
+
+
+def _add_mass_loading(subparsers):
+    p = subparsers.add_parser(
+        "mass-loading",
+        help="semi-analytic mass-loading sigma(r) over seeds (thesis Section 3.2.6, Fig 3.11)",
+        description="Build the initial distribution of a sinusoidal-potential scene for seeds "
+        "1..K, give each cell of a grid across the central plane the momentum-conserving "
+        "velocity of the mass within l of it on either side (l = 0.2 clumps, 0.6 fractals; "
+        "v0 = 1), and measure sigma against size on those cells as in Section 3.2.4.",
+    )
+    p.add_argument("--distribution", required=True, choices=["clumps0.1", "fractal2.2",
+                                                               "fractal2.7"])
+    p.add_argument("--n", type=int, required=True, metavar="N",
+                   help="particles (0 with a fractal: all N^H points)")
+    p.add_argument("--seeds", type=int, default=20, metavar="K", help="seeds 1..K (20)")
+    p.add_argument("--cell", type=float, default=1 / 32, metavar="D",
+                   help="grid cell side (1/32)")
+    p.add_argument("--size-min", type=float, default=0.01, metavar="R")
+    p.add_argument("--size-max", type=float, default=1.0, metavar="R")
+    p.add_argument("--n-sizes", type=int, default=15, metavar="K")
+    p.add_argument("--max-regions", type=int, default=50, metavar="K")
+    p.add_argument("--min-particles", type=int, default=10, metavar="K",
+                   help="cells a region needs to count (10)")
+    p.add_argument("--out", required=True, metavar="FILE.csv", help="output CSV table")
+    p.add_argument("--threads", type=int, metavar="N", help="numba threads")
+    p.set_defaults(run=_run_mass_loading, parser=p)
+
+
+def _run_mass_loading(args):
+    p = args.parser
+    if args.n < 0 or (args.n == 0 and not args.distribution.startswith("fractal")) or (
+            0 < args.n < 100):
+        p.error(f"--n {args.n}: must be >= 100 (or 0 for all the points of a fractal)")
+    if args.seeds < 1:
+        p.error(f"--seeds {args.seeds}: must be >= 1")
+    _finite_number(p, "--cell", args.cell, 0.0)
+    _finite_number(p, "--size-min", args.size_min, 0.0)
+    _finite_number(p, "--size-max", args.size_max, args.size_min)
+    if args.n_sizes < 2:
+        p.error(f"--n-sizes {args.n_sizes}: must be >= 2")
+    if args.max_regions < 1 or args.min_particles < 2:
+        p.error("--max-regions must be >= 1 and --min-particles >= 2")
+    out = _checked_output(p, args.out, ".csv")
+    _set_threads(p, args.threads)
+
+    import numpy as np
+
+    from galsph.errors import InputError
+    from galsph.experiments.chapter3 import mass_loading_table
+    from galsph.io import atomic_write
+
+    sizes = np.logspace(np.log10(args.size_min), np.log10(args.size_max), args.n_sizes)
+    try:
+        table = mass_loading_table(args.distribution, args.n, range(1, args.seeds + 1),
+                                   args.cell, sizes, args.max_regions, args.min_particles)
+    except InputError as err:
+        p.error(str(err))
+    with atomic_write(out) as tmp:
+        table.to_csv(tmp, index=False, float_format="%.6g")
+    log.info("wrote %s", out)
+    return 0
+
+
+# --- disk: thesis Sections 4.5-4.6 and 6.1 --------------------------------------------------------
+
+def _add_disk(subparsers):
+    p = subparsers.add_parser(
+        "disk",
+        help="SPH run of the gas disk in the spiral potential (thesis Sections 4.5, 6.1)",
+        description="Evolve isothermal gas from initial conditions made by `galsph ics` in the "
+        "potential stored with them, writing one netCDF snapshot per output time, a run log "
+        "and checkpoints into --out-dir; a killed run started again resumes.",
+    )
+    p.add_argument("--ics", required=True, metavar="ICS.nc", help="initial conditions")
+    phase = p.add_mutually_exclusive_group(required=True)
+    phase.add_argument("--temperature", type=float, metavar="K",
+                       help="one temperature for all gas (thesis: 10, 50, 100, 1000, 1e4 K)")
+    phase.add_argument("--two-phase", action="store_true",
+                       help="keep the two temperatures of the initial conditions (Section 6.1)")
+    p.add_argument("--t-end", type=float, required=True, metavar="MYR", help="end time (Myr)")
+    p.add_argument("--snapshot-every", type=float, default=10.0, metavar="MYR",
+                   help="snapshot interval (Myr, default 10); t-end must be a multiple")
+    p.add_argument("--out-dir", required=True, metavar="DIR", help="output folder")
+    p.add_argument("--integrator", choices=["rk2", "leapfrog"],
+                   help="time integrator (default leapfrog)")
+    p.add_argument("--alpha", type=float, metavar="A", help="viscosity alpha (default 1)")
+    p.add_argument("--courant", type=float, metavar="C", help="Courant factor (default 0.3)")
+    p.add_argument("--threads", type=int, metavar="N", help="numba threads")
+    p.add_argument("--checkpoint-every", type=float, default=600.0, metavar="SECONDS",
+                   help="wall-clock seconds between checkpoints (default 600)")
+    p.add_argument("--progress", action=argparse.BooleanOptionalAction,
+                   help="show a progress bar (default: when stderr is a terminal)")
+    p.set_defaults(run=_run_disk, parser=p)
+
+
+def _run_disk(args):
+    p = args.parser
+    if args.temperature is not None:
+        _finite_number(p, "--temperature", args.temperature, 0.0)
+    _finite_number(p, "--t-end", args.t_end, 0.0)
+    _finite_number(p, "--snapshot-every", args.snapshot_every, 0.0)
+    _finite_number(p, "--checkpoint-every", args.checkpoint_every, 0.0)
+    if not Path(args.ics).is_file():
+        p.error(f"--ics {args.ics}: no such file")
+    out_dir = Path(args.out_dir)
+    if out_dir.exists() and not out_dir.is_dir():
+        p.error(f"--out-dir {args.out_dir}: is not a folder")
+    _set_threads(p, args.threads)
+
+    from galsph.errors import InputError, SimulationError
+    from galsph.experiments.disk import run_disk
+
+    try:
+        paths = run_disk(args.ics, out_dir, args.t_end, snapshot_every=args.snapshot_every,
+                         temperature=args.temperature, two_phase=args.two_phase,
+                         integrator=args.integrator, alpha=args.alpha, courant=args.courant,
+                         checkpoint_every=args.checkpoint_every,
+                         progress=sys.stderr.isatty() if args.progress is None else args.progress)
+    except InputError as err:
+        p.error(str(err))
+    except SimulationError as err:
+        print(f"galsph: simulation failed: {err}", file=sys.stderr)
+        return 1
+    log.info("wrote %d snapshots to %s", len(paths), out_dir)
+    return 0
+
+
+# --- h2: thesis Chapter 5 (H2 post-processed over the disk runs; the single parcel) ---------------
+
+def _add_h2_model_options(p, factor=True):
+    """The constants of eqs 5.3-5.4 (unset: the thesis values, galsph.chem.h2)."""
+    g = p.add_argument_group("the model (eqs 5.3-5.4; unset means the thesis value)")
+    if factor:
+        g.add_argument("--photodissociation-factor", type=float, default=1.0, metavar="G",
+                       help="factor on zeta_diss(0) = 4.17e-11 s^-1 (Section 5.3.2, default 1)")
+    g.add_argument("--dust", action=argparse.BooleanOptionalAction, default=True,
+                   help="dust attenuation exp(-3.74 A_V), A_V = N_H / 1.87e21 cm^-2 "
+                   "(default on: eq 5.4 has the factor, the thesis not its value)")
+    g.add_argument("--recombination-efficiency", type=float, metavar="S",
+                   help="S of R_gr = 2.2e-18 S T^0.5 cm^3 s^-1 (default 0.3)")
+    g.add_argument("--zeta-cr", type=float, metavar="RATE",
+                   help="cosmic-ray destruction rate (s^-1, default 6e-18)")
+    g.add_argument("--zeta-diss0", type=float, metavar="RATE",
+                   help="unshielded photodissociation rate (s^-1, default 4.17e-11)")
+
+
+def _h2_parameters(p, args, factor):
+    from galsph.chem.h2 import H2Parameters
+    from galsph.errors import InputError
+
+    values = {"dust": args.dust, "photodissociation_factor": factor}
+    for name, strict in (("recombination_efficiency", False), ("zeta_cr", False),
+                         ("zeta_diss0", True)):
+        value = getattr(args, name)
+        if value is not None:
+            _finite_number(p, "--" + name.replace("_", "-"), value, 0.0, strict=strict)
+            values[name] = value
+    try:
+        return H2Parameters(**values)
+    except InputError as err:
+        p.error(str(err))
+
+
+def _add_h2(subparsers):
+    p = subparsers.add_parser(
+        "h2",
+        help="H2 post-processed over a disk run (thesis Sections 5.1.2, 5.3.2)",
+        description="Post-process the snapshots of one `galsph disk` run with eq 5.3: the H2 "
+        "fraction 2 n(H2)/n_p of every particle at every snapshot (0 at the first), as netCDF "
+        "with dimensions time x particle. Unset options take the thesis values.",
+    )
+    p.add_argument("--run-dir", metavar="DIR", help="folder of snapshot_<t>Myr.nc files")
+    p.add_argument("--disk-mass-factor", type=float, default=1.0, metavar="F",
+                   help="factor on every particle mass and density (Section 5.3.2, default 1)")
+    p.add_argument("--out", metavar="FILE.nc", help="output netCDF")
+    _add_h2_model_options(p)
+    c = p.add_argument_group("column density and integration")
+    c.add_argument("--column", choices=["scale-height", "smoothing-length"],
+                   default="scale-height",
+                   help="N(H2) = n(H2) x the local disk scale height (default, Section 5.1.1) "
+                   "or x the particle's smoothing length")
+    c.add_argument("--column-time", choices=["previous", "current", "midpoint"],
+                   default="previous",
+                   help="the column of the previous frame or sub-step (default, Section 5.1.2), "
+                   "the self-consistent column of the current one, or the exponential midpoint "
+                   "rule (second order)")
+    c.add_argument("--substeps", type=int, default=1, metavar="N",
+                   help="exponential sub-steps between two snapshots (default 1)")
+    c.add_argument("--scale-height-cell", type=float, default=0.25, metavar="KPC",
+                   help="side of the cells of the local scale height (default 0.25 kpc)")
+    c.add_argument("--scale-height-fraction", type=float, default=2.0 / 3.0, metavar="Q",
+                   help="the scale height holds this fraction of the local mass (default 2/3, "
+                   "Section 4.5)")
+    c.add_argument("--scale-height-min-particles", type=int, default=16, metavar="N",
+                   help="fewest particles of a cell (else the cell twice as wide; default 16)")
+    p.add_argument("--threads", type=int, metavar="N", help="numba threads")
+    p.add_argument("--progress", action=argparse.BooleanOptionalAction,
+                   help="show a progress bar (default: when stderr is a terminal)")
+    p.add_argument("--config-yaml", metavar="FILE",
+                   help="the same options as YAML keys; the command line overrides the file")
+    p.set_defaults(run=_run_h2, parser=p)
+
+
+def _run_h2(args):
+    p = args.parser
+    for flag in ("run_dir", "out"):
+        if getattr(args, flag) is None:
+            p.error(f"--{flag.replace('_', '-')} is required")
+    out = _checked_output(p, args.out)
+    _finite_number(p, "--disk-mass-factor", args.disk_mass_factor, 0.0)
+    _finite_number(p, "--photodissociation-factor", args.photodissociation_factor, 0.0)
+    if args.substeps < 1:
+        p.error(f"--substeps {args.substeps}: must be >= 1")
+    if not Path(args.run_dir).is_dir():
+        p.error(f"--run-dir {args.run_dir}: no such folder")
+    params = _h2_parameters(p, args, args.photodissociation_factor)
+    _set_threads(p, args.threads)
+
+    from galsph.errors import InputError
+    from galsph.experiments.h2 import post_process
+    from galsph.io import write_dataset
+
+    try:
+        ds = post_process(args.run_dir, args.disk_mass_factor, args.photodissociation_factor,
+                          params=params, column=args.column, column_time=args.column_time,
+                          substeps=args.substeps, scale_height_cell=args.scale_height_cell,
+                          scale_height_fraction=args.scale_height_fraction,
+                          scale_height_min_particles=args.scale_height_min_particles,
+                          progress=sys.stderr.isatty() if args.progress is None
+                          else args.progress)
+    except InputError as err:
+        p.error(str(err))
+    write_dataset(ds, out)
+    log.info("wrote %s", out)
+    return 0
+
+
+def _add_h2_parcel(subparsers):
+    p = subparsers.add_parser(
+        "h2-parcel",
+        help="eq 5.3 for one parcel at fixed density and temperature (thesis Fig 5.1)",
+        description="Integrate eq 5.3 for one parcel from no H2 at t = 0, its column either "
+        "accumulated behind a shock (N_H = n0 v0 t) or over a fixed length; writes time (Myr), "
+        "h2_fraction (2 n(H2)/n_p), h2_over_np (n(H2)/n_p), the columns and the scipy "
+        "reference solution on dimension time.",
+    )
+    p.add_argument("--n-p", type=float, required=True, metavar="N",
+                   help="number density of hydrogen nuclei (cm^-3)")
+    p.add_argument("--temperature", type=float, required=True, metavar="K")
+    p.add_argument("--t-end", type=float, required=True, metavar="MYR")
+    p.add_argument("--column", choices=["shock", "fixed"], required=True,
+                   help="shock: N_H = n0 v0 t; fixed: N_H = n_p x --column-length")
+    p.add_argument("--out", required=True, metavar="FILE.nc")
+    p.add_argument("--column-length", type=float, default=10.0, metavar="PC",
+                   help="length of the fixed column (pc, default 10)")
+    p.add_argument("--n0", type=float, default=1.0, metavar="N",
+                   help="pre-shock density (cm^-3, default 1, Section 5.1.1)")
+    p.add_argument("--v0", type=float, default=15.0, metavar="KMS",
+                   help="shock speed (km/s, default 15, Section 5.1.1)")
+    _add_h2_model_options(p)
+    p.add_argument("--output-every", type=float, default=0.1, metavar="MYR",
+                   help="output interval (default 0.1 Myr)")
+    p.add_argument("--step", type=float, default=1e-3, metavar="MYR",
+                   help="integration step (default 1e-3 Myr)")
+    p.add_argument("--method", choices=["exponential", "exponential-current",
+                                        "exponential-midpoint", "euler"],
+                   default="exponential-midpoint",
+                   help="exact exponential steps with the column of each step's start, the "
+                   "self-consistent one, or the midpoint rule (default, second order); or "
+                   "forward Euler")
+    p.add_argument("--reference", action=argparse.BooleanOptionalAction, default=True,
+                   help="also write the scipy Radau solution (default on)")
+    p.set_defaults(run=_run_h2_parcel, parser=p)
+
+
+def _run_h2_parcel(args):
+    p = args.parser
+    out = _checked_output(p, args.out)
+    for flag in ("n_p", "temperature", "t_end", "column_length", "n0", "v0", "output_every",
+                 "step", "photodissociation_factor"):
+        _finite_number(p, "--" + flag.replace("_", "-"), getattr(args, flag), 0.0)
+    params = _h2_parameters(p, args, args.photodissociation_factor)
+
+    from galsph.errors import InputError
+    from galsph.experiments.h2 import run_parcel
+    from galsph.io import write_dataset
+
+    try:
+        ds = run_parcel(args.n_p, args.temperature, args.t_end, args.column,
+                        column_length_pc=args.column_length, n0=args.n0, v0=args.v0,
+                        params=params, output_every=args.output_every, step=args.step,
+                        method=args.method, reference=args.reference)
+    except InputError as err:
+        p.error(str(err))
     write_dataset(ds, out)
     log.info("wrote %s", out)
     return 0
@@ -166,6 +952,15 @@ def build_parser():
     parser.add_argument("--version", action="version", version=f"galsph {__version__}")
     subparsers = parser.add_subparsers(dest="command", required=True, metavar="STAGE")
     _add_shocktube(subparsers)
+    _add_disk(subparsers)
+    _add_chapter2(subparsers)
+    _add_settle(subparsers)
+    _add_ics(subparsers)
+    _add_ch3_run(subparsers)
+    _add_dispersion(subparsers)
+    _add_mass_loading(subparsers)
+    _add_h2(subparsers)
+    _add_h2_parcel(subparsers)
     return parser
 
 

@@ -34,16 +34,26 @@ def sweep_paramspace(sweep, order, floats):
 
 
 def cli_options(row):
-    """`--key value` options of a galsph subcommand for one Paramspace row."""
-    return " ".join(f"--{k.replace('_', '-')} {shlex.quote(str(v))}" for k, v in row.items())
+    """`--key value` options of a galsph subcommand for one Paramspace row (a boolean value
+    becomes `--key` or `--no-key`)."""
+    options = []
+    for k, v in row.items():
+        flag = k.replace("_", "-")
+        if str(v) in ("True", "False"):
+            options.append(f"--{flag}" if str(v) == "True" else f"--no-{flag}")
+        else:
+            options.append(f"--{flag} {shlex.quote(str(v))}")
+    return " ".join(options)
 
 
 # --- shocktube ---------------------------------------------------------------------------------
 
 # Order of the columns, hence of the parts of each file name.
 SHOCKTUBE_KEYS = ["scheme", "lattice", "eos", "v0", "resolution", "t_end", "t_end_v0", "alpha",
-                  "beta", "epsilon", "source_factor", "integrator", "timestepping", "courant"]
-SHOCKTUBE_FLOATS = ["v0", "t_end", "alpha", "beta", "epsilon", "source_factor", "courant"]
+                  "beta", "epsilon", "source_factor", "integrator", "timestepping", "courant",
+                  "force_factor", "half_length", "pressure_free"]
+SHOCKTUBE_FLOATS = ["v0", "t_end", "alpha", "beta", "epsilon", "source_factor", "courant",
+                    "force_factor"]
 SHOCKTUBE_SWEEPS = {
     sweep["name"]: sweep_paramspace(sweep, SHOCKTUBE_KEYS, SHOCKTUBE_FLOATS)
     for sweep in config["shocktube"]["sweeps"]
@@ -52,15 +62,384 @@ if len(SHOCKTUBE_SWEEPS) < len(config["shocktube"]["sweeps"]):
     raise ValueError("config shocktube.sweeps: two sweeps have the same name")
 
 
+def shocktube_runs(*sweeps):
+    """(sweep, run) of every run of the named sweeps (all sweeps if none named) in the config;
+    a sweep the config does not define has no runs."""
+    return [(name, run) for name, space in SHOCKTUBE_SWEEPS.items()
+            if not sweeps or name in sweeps for run in space.instance_patterns]
+
+
 def shocktube_targets():
     """Every snapshot of every shock-tube sweep in the config."""
-    return [
-        f"results/shocktube/{name}/{run}.nc"
-        for name, space in SHOCKTUBE_SWEEPS.items()
-        for run in space.instance_patterns
-    ]
+    return [f"results/shocktube/{name}/{run}.nc" for name, run in shocktube_runs()]
 
 
 def shocktube_options(wildcards):
     """The `galsph shocktube` options of the run named by the wildcards."""
     return cli_options(SHOCKTUBE_SWEEPS[wildcards.sweep].instance(wildcards))
+
+
+# --- settle and ics (workflow/rules/settle.smk) -----------------------------------------------
+
+SETTLE = config["settle"]
+ICS = config["ics"]
+ICS_SETS = {s["name"]: s for s in ICS["sets"]}
+if len(ICS_SETS) < len(ICS["sets"]):
+    raise ValueError("config ics.sets: two sets have the same name")
+N_ARMS = 4  # thesis Section 4.3; a set may ask for another number (Fig 4.8: 2)
+
+
+def settled_path(n, n_arms=N_ARMS):
+    return f"results/settle/n{int(n)}_arms{int(n_arms)}.nc"
+
+
+def ics_settled(wildcards):
+    """The settled file that the initial conditions `wildcards.name` start from."""
+    s = ICS_SETS[wildcards.name]
+    return settled_path(s["n"], s.get("n_arms", N_ARMS))
+
+
+def ics_options(wildcards):
+    """The `galsph ics` options of the set `wildcards.name`."""
+    s = ICS_SETS[wildcards.name]
+    options = ["--two-phase"] if s.get("two_phase") else [f"--temperature {s['temperature']}"]
+    if "disk_mass" in s:
+        options.append(f"--disk-mass {s['disk_mass']}")
+    return " ".join(options)
+
+
+def settle_targets():
+    """Every initial-conditions file of config ics.sets, the Chapter 4 figures and table."""
+    return [
+        *(f"results/ics/{name}.nc" for name in ICS_SETS),
+        "results/figures/fig4_1.png",
+        "results/figures/fig4_2.png",
+        "results/tables/potential.csv",
+    ]
+
+
+# --- chapter 2 tables and figures (workflow/rules/figures_ch2.smk) ------------------------------
+
+CH2 = config["chapter2"]
+# product: (output folder, galsph chapter2 product, required sweeps, optional sweeps, options)
+CH2_PRODUCTS = {
+    "table2_1": ("tables", "table2_1", ["table2.1"], [], ""),
+    "table2_2": ("tables", "table2_2", ["table2.2"], [], ""),
+    "table2_3": ("tables", "table2_3", ["table2.3"], [], ""),
+    "table2_4": ("tables", "table2_4", ["table2.4"], [], ""),
+    "penetration_calibration": ("tables", "penetration_calibration", ["calibration"], [],
+                                f"--resolution {CH2['calibration_resolution']}"),
+    "fig2_1": ("figures", "fig2_1", [], [], f"--resolution {CH2['fig2_1_resolution']}"),
+    "fig2_2": ("figures", "fig2_2", ["fig2.2-alpha0", "fig2.2-alpha1"], [], ""),
+    "fig2_3": ("figures", "fig2_3", ["fig2.2-alpha1"], [], ""),
+    "fig2_4": ("figures", "fig2_4", ["fig2.4"], [], ""),
+    "fig2_5": ("figures", "fig2_5", ["table2.1"], ["fig2.5-long"], ""),
+    "fig2_6": ("figures", "fig2_6", ["table2.1", "table2.4", "fig2.6"], [], ""),
+    "fig2_7": ("figures", "fig2_7", ["fig2.7"], [], ""),
+    "fig2_8": ("figures", "fig2_8", ["fig2.8"], [], ""),
+    "fig2_9": ("figures", "fig2_9", ["fig2.9"], [], ""),
+    "fig2_10": ("figures", "fig2_10", ["fig2.10"], [], ""),
+    "fig2_11": ("figures", "fig2_11", ["fig2.11"], [], ""),
+    "ch2_speed_accuracy_mach2": ("figures", "ch2_speed_accuracy", ["speed-mach2"], [],
+                                 f"--window {CH2['speed_window_mach2']}"),
+    "ch2_speed_accuracy_mach20": ("figures", "ch2_speed_accuracy", ["speed-mach20"], [],
+                                  f"--window {CH2['speed_window_mach20']}"),
+    "ch2_penetration_mach": ("figures", "ch2_penetration_mach", ["table2.1"], ["mach-scan"], ""),
+    "ch2_courant": ("figures", "ch2_courant", ["courant"], [],
+                    f"--window {CH2['speed_window_mach20']}"),
+    "ch2_source_term": ("figures", "ch2_source_term", ["table2.2"], [], ""),
+}
+
+
+def ch2_products(folder):
+    """The chapter-2 products of `folder` whose required sweeps are all in the config."""
+    return [name for name, (where, _, required, _, _) in CH2_PRODUCTS.items()
+            if where == folder and all(s in SHOCKTUBE_SWEEPS for s in required)]
+
+
+def ch2_runs(wildcards, kind):
+    """Snapshots (kind "snapshot") or histories of the runs that product `wildcards.product`
+    reads: every run of its sweeps in the config."""
+    _, _, required, optional, _ = CH2_PRODUCTS[wildcards.product]
+    folder = "" if kind == "snapshot" else "history/"
+    return [f"results/shocktube/{name}/{folder}{run}.nc"
+            for name, run in shocktube_runs(*required, *optional)]
+
+
+def ch2_command(wildcards):
+    """`galsph chapter2` product name and options of `wildcards.product`."""
+    _, product, _, _, options = CH2_PRODUCTS[wildcards.product]
+    return f"{product} {options}".strip()
+
+
+def ch2_targets():
+    """Every chapter-2 table and figure the config's sweeps allow."""
+    return [*(f"results/tables/{p}.csv" for p in ch2_products("tables")),
+            *(f"results/figures/{p}.png" for p in ch2_products("figures"))]
+
+
+# --- disk runs (workflow/rules/disk.smk) ---------------------------------------------------------
+
+DISK = config["disk"]
+DISK_RUNS = {r["name"]: r for r in DISK["runs"]}
+if len(DISK_RUNS) < len(DISK["runs"]):
+    raise ValueError("config disk.runs: two runs have the same name")
+
+
+def disk_times(run):
+    """Snapshot times (Myr) of a disk run: every snapshot_every from 0 to t_end."""
+    n = round(run["t_end"] / run["snapshot_every"])
+    return [k * run["snapshot_every"] for k in range(n + 1)]
+
+
+def disk_snapshot(name, t):
+    """Path of the snapshot of disk run `name` at t Myr."""
+    return f"results/disk/{name}/snapshot_{float(t):07.2f}Myr.nc"
+
+
+def disk_options(run):
+    """The `galsph disk` options of a configured run."""
+    options = ["--two-phase"] if run.get("two_phase") else [f"--temperature {run['temperature']}"]
+    options += [f"--t-end {run['t_end']}", f"--snapshot-every {run['snapshot_every']}",
+                f"--integrator {run.get('integrator', DISK['integrator'])}"]
+    return " ".join(options)
+
+
+def disk_targets():
+    """The last snapshot of every configured disk run."""
+    return [disk_snapshot(name, disk_times(run)[-1]) for name, run in DISK_RUNS.items()]
+
+
+# --- H2 post-processing and the Chapter 5-6 H2 figures (workflow/rules/h2.smk) -----------------
+
+H2 = config["h2"]
+H2_KEYS = ["disk_mass_factor", "photodissociation_factor"]
+H2_SWEEPS = {s["name"]: (s["run"], sweep_paramspace(s, H2_KEYS, H2_KEYS)) for s in H2["sweeps"]}
+if len(H2_SWEEPS) < len(H2["sweeps"]):
+    raise ValueError("config h2.sweeps: two sweeps have the same name")
+H2_VARIANTS = {v["name"]: v for v in H2["variants"]["list"]}
+H2_FIG = H2["figures"]
+# Fig 5.1: (n_p, T) of the left (T = 20 K) and right (n_p = 1400 cm^-3) panels
+H2_PARCELS = [(60.0, 20.0), (600.0, 20.0), (6000.0, 20.0), (1400.0, 10.0), (1400.0, 100.0),
+              (1400.0, 1000.0)]
+
+
+def _h2_check_runs():
+    """Every run the h2 section names must be a configured disk run (one clear error)."""
+    named = {"h2.runs": H2["runs"], "h2.variants.runs": H2["variants"]["runs"],
+             "h2.resolution_runs": H2["resolution_runs"],
+             "h2.figures.fig5_4_runs": H2_FIG["fig5_4_runs"],
+             "h2.figures.fig5_5_runs": H2_FIG["fig5_5_runs"],
+             **{f"h2.figures.{k}": [H2_FIG[k]] for k in ("single_run", "two_phase_run",
+                                                         "fig5_3_run") if H2_FIG.get(k)},
+             **{f"h2.sweeps {n}": [run] for n, (run, _) in H2_SWEEPS.items()}}
+    for where, runs in named.items():
+        for run in runs:
+            if run not in DISK_RUNS:
+                raise ValueError(f"config {where}: {run!r} is not a run of config disk.runs")
+
+
+if H2["enabled"]:
+    _h2_check_runs()
+
+
+def h2_point(F=1.0, G=1.0):
+    """File name (no folder) of the sweep point disk mass x F, photodissociation x G."""
+    return f"disk_mass_factor~{float(F)}_photodissociation_factor~{float(G)}"
+
+
+def h2_path(run, F=1.0, G=1.0):
+    return f"results/h2/{run}/{h2_point(F, G)}.nc"
+
+
+def h2_variant_path(run, variant):
+    return f"results/h2/{run}/variant~{variant}.nc"
+
+
+def h2_run_snapshots(name):
+    """Every snapshot of disk run `name`: the input of its post-processing."""
+    return [disk_snapshot(name, t) for t in disk_times(DISK_RUNS[name])]
+
+
+def h2_model_options(overrides=None):
+    """`galsph h2` options of config h2.model, with a variant's overrides."""
+    model = {**H2["model"], **(overrides or {})}
+    model.pop("name", None)
+    return cli_options({k: model[k] for k in sorted(model)})
+
+
+def h2_sweep_paths(name):
+    run, space = H2_SWEEPS[name]
+    return [f"results/h2/{run}/{p}.nc" for p in space.instance_patterns]
+
+
+def h2_parcel_path(column, n_p, temperature):
+    return f"results/h2/parcel/column~{column}_n_p~{float(n_p)}_temperature~{float(temperature)}.nc"
+
+
+def h2_parcel_paths():
+    return [h2_parcel_path(c, n, t) for c in ("shock", "fixed") for n, t in H2_PARCELS]
+
+
+def h2_snapshot_at(run, t):
+    """The snapshot of `run` at t Myr; a clear error if the run has no snapshot then."""
+    times = disk_times(DISK_RUNS[run])
+    if not any(abs(float(t) - s) < 1e-6 for s in times):
+        raise ValueError(f"config h2.figures: run {run} has no snapshot at {t} Myr "
+                         f"(its snapshots: {times[0]}-{times[-1]} every "
+                         f"{DISK_RUNS[run]['snapshot_every']} Myr)")
+    return disk_snapshot(run, t)
+
+
+def h2_final_snapshot(run):
+    return disk_snapshot(run, disk_times(DISK_RUNS[run])[-1])
+
+
+def h2_sweep_for_figures():
+    """The sweep of Figs 5.8-5.9: the first in config h2.sweeps (none: no such figures)."""
+    return next(iter(H2_SWEEPS), None)
+
+
+H2_FIGURES = ["fig5_1", "fig5_2", "fig5_3", "fig5_4", "fig5_5", "fig5_6", "fig5_7", "fig6_4",
+              "fig6_5", "fig6_6", "h2_integration", "h2_variants", "h2_resolution"]
+H2_SWEEP_FIGURES = ["fig5_8", "fig5_9", "fig5_10"]
+H2_NUMBERED = ["fig5_1", "fig5_2", "fig5_3", "fig5_7", "fig5_8", "fig5_9", "fig6_4", "fig6_5",
+               "fig6_6", "h2_integration", "h2_variants", "h2_resolution"]
+
+
+def h2_figures():
+    """The H2 figures the config allows (the sweep figures need a sweep)."""
+    return H2_FIGURES + (H2_SWEEP_FIGURES if h2_sweep_for_figures() else [])
+
+
+def h2_targets():
+    """Every H2 product: the post-processed runs, sweeps, variants, parcels, figures, table
+    (none with config h2.enabled false)."""
+    if not H2["enabled"]:
+        return []
+    paths = [h2_path(run) for run in H2["runs"]]
+    for name in H2_SWEEPS:
+        paths += h2_sweep_paths(name)
+    paths += [h2_variant_path(run, v) for run in H2["variants"]["runs"] for v in H2_VARIANTS]
+    paths += h2_parcel_paths()
+    paths += [f"results/figures/{f}.png" for f in h2_figures()]
+    paths.append("results/tables/h2_summary.csv")
+    return list(dict.fromkeys(paths))
+
+
+# --- Chapter 4 and Section 6.2 figures and tables (workflow/rules/figures_ch4.smk) ------------
+
+CH4 = config["chapter4"]
+CH4_ROLES = {role: name for role, name in CH4["runs"].items() if name in DISK_RUNS}
+CH4_CONVERGENCE = [name for name in CH4["convergence"] if name in DISK_RUNS]
+
+
+def ch4_time(name, t):
+    """The snapshot time of disk run `name` nearest t Myr (the last one if the run is shorter)."""
+    return min(disk_times(DISK_RUNS[name]), key=lambda s: (abs(s - t), -s))
+
+
+def ch4_snapshot(role, t):
+    name = CH4_ROLES[role]
+    return disk_snapshot(name, ch4_time(name, t))
+
+
+def ch4_all_snapshots(role):
+    name = CH4_ROLES[role]
+    return [disk_snapshot(name, t) for t in disk_times(DISK_RUNS[name])]
+
+
+# product: (module, [(role, thesis time)] or ("all", role), extra outputs, options)
+CH4_FIGURES = {
+    "fig4_3": ("ch4", [("t50", 0), ("t50", 100), ("t50", 280)], [], ""),
+    "fig4_4": ("ch4", [("t10", 100), ("t100", 100), ("t1000", 100), ("t10000", 100)], [], ""),
+    "fig4_5": ("ch4", [("t50", 100), ("t1000", 100), ("t10000", 100)], [], ""),
+    "fig4_6": ("ch4", [("t50", 50), ("t50", 100), ("t50", 150)], [], ""),
+    "fig4_7": ("ch4", [("t50", 100)], [], ""),
+    "fig4_8": ("ch4", [("n2_t100", 100), ("n2_t10000", 100)], [], ""),
+    "fig4_9": ("ch4", [("t50", 10), ("t50", 50)], [], ""),
+    "fig4_11": ("ch4", ("all", "tracks"), ["fig4_11_numbers.csv"], ""),
+    "fig4_12": ("ch4", ("all", "tracks"), [], ""),
+    "fig4_13": ("ch4", ("all", "tracks"), [], ""),
+    "fig4_14": ("ch4", [("t50", 0), ("t50", 140), ("t50", 280)], [], ""),
+    "fig4_15": ("ch4", [("t50", 50)], [], ""),
+    "fig4_16": ("ch4", [("t50", 100)], [], ""),
+    "fig4_17": ("ch4", [("t50", 0), ("t50", 60), ("t50", 160), ("t50", 260)], [], ""),
+    "fig4_18": ("ch4", [("t50", 80), ("t50", 120), ("t50", 160)], [],
+                "--extent " + " ".join(str(v) for v in CH4["fig4_18_extent"])),
+    "fig4_19": ("ch4", [("t100", 220), ("t1000", 220), ("t10000", 220)], [], ""),
+    "fig4_20": ("ch4", [("t50", 100), ("t50", 160)], ["fig4_20_members.csv"], ""),
+    "fig4_21": ("ch4", [("t1000", 180), ("t1000", 220)], ["fig4_21_members.csv"], ""),
+    "fig4_22": ("ch4", ("all", "tracks"), [], ""),
+    "fig6_1": ("ch6", [("two_phase", 60), ("two_phase", 140), ("two_phase", 220)], [], ""),
+    "fig6_2": ("ch6", [("two_phase", 100)], [], ""),
+    "fig6_3": ("ch6", [("two_phase", 100), ("t50", 100)], [], ""),
+}
+
+
+def ch4_roles_of(spec):
+    return [spec[1]] if spec[0] == "all" else [role for role, _ in spec]
+
+
+def ch4_figure_inputs(spec):
+    if spec[0] == "all":
+        return ch4_all_snapshots(spec[1])
+    return [ch4_snapshot(role, t) for role, t in spec]
+
+
+def ch4_figure_options(spec):
+    if spec[0] == "all":
+        return ""
+    return "--thesis-times " + " ".join(str(t) for _, t in spec)
+
+
+CH4_MADE = {p: s for p, s in CH4_FIGURES.items()
+            if all(role in CH4_ROLES for role in ch4_roles_of(s[1]))}
+
+
+def ch4_targets():
+    """Every Chapter 4 / Section 6.2 product the config's runs allow."""
+    targets = [f"results/figures/{p}.png" for p in CH4_MADE]
+    if "settled" in CH4 and CH4["settled"] is not None:
+        targets.append("results/figures/fig4_10.png")
+    if DISK_RUNS:
+        targets.append("results/tables/disk_summary.csv")
+        targets.append("results/tables/ch4_thesis_comparison.csv")
+    if CH4_CONVERGENCE:
+        targets.append("results/figures/ch4_convergence.png")
+    if "two_phase" in CH4_ROLES and "t50" in CH4_ROLES:
+        targets.append("results/tables/ch6_two_phase.csv")
+    return targets
+
+
+def ch4_comparison_inputs():
+    inputs = {"summary": "results/tables/disk_summary.csv"}
+    if "fig4_3" in CH4_MADE:
+        inputs["fig4_3"] = "results/figures/fig4_3.csv"
+    if "fig4_11" in CH4_MADE:
+        inputs["arm_numbers"] = "results/figures/fig4_11_numbers.csv"
+    if "two_phase" in CH4_ROLES and "t50" in CH4_ROLES:
+        inputs["two_phase"] = "results/tables/ch6_two_phase.csv"
+    return inputs
+
+
+def h2_figure_outputs(name):
+    """png, csv (and numbers) of an H2 figure."""
+    out = {"png": f"results/figures/{name}.png", "csv": f"results/figures/{name}.csv"}
+    if name in H2_NUMBERED:
+        out["numbers"] = f"results/figures/{name}_numbers.csv"
+    return out
+
+
+def h2_runs_arg(runs):
+    """`LABEL=H2.nc ...` of runs at the default point, for the figure commands."""
+    return " ".join(f"{r}={h2_path(r)}" for r in runs)
+
+
+def h2_variant_items():
+    """(run:variant, path) of every run of config h2.variants, its default first."""
+    items = []
+    for run in H2["variants"]["runs"]:
+        items.append((f"{run}:default", h2_path(run)))
+        items += [(f"{run}:{v}", h2_variant_path(run, v)) for v in H2_VARIANTS]
+    return items
