@@ -1,0 +1,1 @@
+"""Analysis of simulation output: pure functions on arrays and datasets."""

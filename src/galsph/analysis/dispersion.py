@@ -1,0 +1,356 @@
+"""Velocity dispersion against size scale: the measurement of thesis Section 3.2.4 and the
+analytic clump collisions of Section 3.3.
+
+Measurement (`dispersion_curve`). "The 1D velocity dispersion of the post-shock gas ... Only the
+v_x velocities ... averaged over numerous regions of that size scale. The regions are 3-D and
+chosen to centre on the densest particles in the shock. Only particles with densities greater
+than the maximum pre-shock density are considered." Which gas is "in the shock" is the
+caller's choice, passed as densities and a threshold (galsph.experiments.chapter3.shocked_gas
+selects it by the change of its specific energy, and says why). Our reading of the rest, where
+the thesis leaves a choice open:
+  - a region of size r is a sphere of radius r (the analytic models of Section 3.3 use disks of
+    radius r, and Fig 3.14's turnover at r ~ r_cl - b/2 is a radius);
+  - centres: the densest shocked particles, taken in order of decreasing density and skipping
+    any closer than r to a centre already taken (so the regions of one size are distinct), at
+    most `max_regions` of them; a region counts when it holds at least `min_particles` shocked
+    particles;
+  - the dispersion of a region is the mass-weighted standard deviation of the velocity
+    component, with the unbiased (reliability-weights) variance
+        s^2 = sum w (v - vbar)^2 / (W - sum w^2 / W),   W = sum w,
+    which for equal masses is the sample variance with n - 1;
+  - sigma(r) is the mean of the regions' dispersions; its standard error is also returned.
+Periodic axes are honoured through the engine's tree images (galsph.sph.neighbours).
+
+Slope (`fit_slope`): least-squares fit of log sigma against log r, with the standard error of
+the slope from the fit's residuals.
+
+Analytic models (Section 3.3): two uniform spheres of radii r1 = 1 and r2 and equal density,
+moving at +-v0 = 1 along x, centres at y = -b/2 and +b/2; all their gas is compressed into the
+yz plane. Column densities are scaled so that sphere 1 has Sigma_max = 1 along its diameter:
+Sigma_i(d) = sqrt(r_i^2 - d^2) at distance d from the sphere's axis; the shocked gas moves at
+v_s = (Sigma_1 - Sigma_2) v0 / (Sigma_1 + Sigma_2) (eq 3.3). The mass-weighted dispersion of v_s
+within disks of radius R (`two_clump_dispersion`) is centred on the point of maximum overlap,
+the point of the line of centres where the smaller of the two columns is largest (where most
+mass from both clumps meets head on; y = 0 for equal radii, as in the thesis). Only gas that
+meets gas of the other clump (both columns > 0) is shocked, and only that gas is counted: the
+dispersion then levels off once the disk covers the overlap (Section 3.3.1: "for size-scales
+> r - b/2 ... the velocity size-scale relation flattens") at ~0.3 v0 for b >= 0.5 (the thesis's
+"maximum of ~0.3"); counting the unshocked gas too, at +-v0, would instead make sigma climb
+towards v0 beyond r - b/2.
+"""
+import math
+
+import numpy as np
+from numba import njit, prange
+
+from ..sph.boundaries import Box
+from ..sph.neighbours import KDTree, collect_grow
+
+# --- measurement (Section 3.2.4) --------------------------------------------------------------
+
+
+@njit(cache=True)
+def _choose_centres(order, x, radius, max_regions, kind, lo, hi):
+    """Greedy centres: particles in `order` (densest first) at least `radius` from the centres
+    already taken (minimum image on periodic axes)."""
+    chosen = np.empty(max_regions, dtype=np.int64)
+    n = 0
+    r2 = radius * radius
+    for k in range(order.shape[0]):
+        i = order[k]
+        ok = True
+        for c in range(n):
+            j = chosen[c]
+            d2 = 0.0
+            for a in range(3):
+                d = x[i, a] - x[j, a]
+                if kind[a] == 1:
+                    length = hi[a] - lo[a]
+                    d -= length * math.floor(d / length + 0.5)
+                d2 += d * d
+            if d2 < r2:
+                ok = False
+                break
+        if ok:
+            chosen[n] = i
+            n += 1
+            if n == max_regions:
+                break
+    return chosen[:n]
+
+
+@njit(cache=True, parallel=True)
+def _region_moments(centres, radius, x, vel, w, depth, start, end, box_lo, box_hi, hmax, kind,
+                    lo, hi, signs, offsets):
+    """Count, weight sum, weight^2 sum, weighted mean and weighted second central moment of
+    each velocity column within `radius` of each centre (tree order; images included)."""
+    nc = centres.shape[0]
+    ncomp = vel.shape[1]
+    count = np.zeros(nc, dtype=np.int64)
+    wsum = np.zeros(nc)
+    w2sum = np.zeros(nc)
+    mean = np.zeros((nc, ncomp))
+    m2 = np.zeros((nc, ncomp))
+    r2 = radius * radius
+    for c in prange(nc):
+        i = centres[c]
+        q = x[i].copy()
+        out, nout = collect_grow(q, q, radius, False, radius, depth, start, end, box_lo, box_hi,
+                                 hmax, kind, lo, hi, signs, offsets, 64)
+        # Welford's weighted update per component: stable for tiny dispersions
+        for r in range(nout):
+            k = out[r, 0]
+            m = out[r, 1]
+            for j in range(start[k], end[k]):
+                d2 = 0.0
+                for a in range(3):
+                    d = q[a] - (signs[m, a] * x[j, a] + offsets[m, a])
+                    d2 += d * d
+                if d2 >= r2:
+                    continue
+                count[c] += 1
+                wj = w[j]
+                wsum[c] += wj
+                w2sum[c] += wj * wj
+                for b in range(ncomp):
+                    delta = vel[j, b] - mean[c, b]
+                    mean[c, b] += delta * wj / wsum[c]
+                    m2[c, b] += wj * delta * (vel[j, b] - mean[c, b])
+    return count, wsum, w2sum, mean, m2
+
+
+def region_dispersions(x, vel, mass, centres, radius, box=None, leaf_size=16):
+    """Dispersion of each velocity column (vel is (N, ncomp)) within `radius` of each centre
+    (indices into x): returns (counts (K,), sigma (K, ncomp)); sigma is NaN below 2 particles."""
+    box = box if box is not None else Box.open()
+    x = np.ascontiguousarray(x, dtype=np.float64)
+    vel = np.asarray(vel, dtype=np.float64)
+    vel = np.ascontiguousarray(vel[:, None] if vel.ndim == 1 else vel)
+    mass = np.ascontiguousarray(np.broadcast_to(np.asarray(mass, dtype=np.float64),
+                                                (x.shape[0],)))
+    order = KDTree.build_order(x, leaf_size)
+    inverse = np.empty_like(order)
+    inverse[order] = np.arange(order.size)
+    tree = KDTree(x.shape[0], leaf_size)
+    xs = np.ascontiguousarray(x[order])
+    tree.refit(xs, np.zeros(x.shape[0]))
+    count, wsum, w2sum, _, m2 = _region_moments(
+        inverse[np.asarray(centres, dtype=np.int64)], float(radius), xs,
+        np.ascontiguousarray(vel[order]), np.ascontiguousarray(mass[order]), *tree.arrays(),
+        *box.arrays())
+    with np.errstate(invalid="ignore", divide="ignore"):
+        denom = wsum - w2sum / wsum
+        var = m2 / denom[:, None]
+    sigma = np.sqrt(np.maximum(var, 0.0))
+    sigma[count < 2] = np.nan
+    return count, sigma
+
+
+def dispersion_curve(x, vel, mass, rho, threshold, sizes, box=None, max_regions=50,
+                     min_particles=10):
+    """sigma(r) of the gas denser than `threshold` (Section 3.2.4) for each size r in `sizes`.
+
+    vel is (N,) or (N, ncomp) (velocity components or projections). Returns a dict of arrays
+    over sizes: `sigma` (sizes, ncomp): mean over regions; `sigma_sem`: its standard error;
+    `n_regions`; `median_particles` (per region); plus `n_shocked`.
+    """
+    x = np.asarray(x, dtype=np.float64).reshape(-1, 3)
+    vel = np.asarray(vel, dtype=np.float64)
+    vel = vel[:, None] if vel.ndim == 1 else vel
+    rho = np.asarray(rho, dtype=np.float64)
+    mass = np.broadcast_to(np.asarray(mass, dtype=np.float64), rho.shape)
+    box = box if box is not None else Box.open()
+    sel = np.flatnonzero(rho > threshold)
+    sizes = np.asarray(sizes, dtype=np.float64)
+    ncomp = vel.shape[1]
+    out = {"size": sizes, "sigma": np.full((sizes.size, ncomp), np.nan),
+           "sigma_sem": np.full((sizes.size, ncomp), np.nan),
+           "n_regions": np.zeros(sizes.size, dtype=np.int64),
+           "median_particles": np.zeros(sizes.size), "n_shocked": int(sel.size)}
+    if sel.size < max(min_particles, 2):
+        return out
+    xs, vs, ms, rs = x[sel], vel[sel], mass[sel], rho[sel]
+    by_density = np.argsort(-rs, kind="stable")
+    kind, lo, hi = box.arrays()[:3]
+    for k, r in enumerate(sizes):
+        centres = _choose_centres(by_density, xs, float(r), int(max_regions), kind, lo, hi)
+        counts, sig = region_dispersions(xs, vs, ms, centres, r, box)
+        good = counts >= min_particles
+        if not good.any():
+            continue
+        out["n_regions"][k] = int(good.sum())
+        out["median_particles"][k] = float(np.median(counts[good]))
+        out["sigma"][k] = sig[good].mean(axis=0)
+        if good.sum() > 1:
+            out["sigma_sem"][k] = sig[good].std(axis=0, ddof=1) / math.sqrt(good.sum())
+    return out
+
+
+def fit_slope(sizes, sigma, lo=None, hi=None):
+    """Least-squares slope alpha of log sigma = alpha log r + c over lo <= r <= hi (finite,
+    positive sigma only); returns (alpha, standard error, number of points). NaN if < 3."""
+    sizes = np.asarray(sizes, dtype=float)
+    sigma = np.asarray(sigma, dtype=float)
+    use = np.isfinite(sigma) & (sigma > 0)
+    if lo is not None:
+        use &= sizes >= lo * (1 - 1e-12)
+    if hi is not None:
+        use &= sizes <= hi * (1 + 1e-12)
+    n = int(use.sum())
+    if n < 3:
+        return math.nan, math.nan, n
+    lx, ly = np.log(sizes[use]), np.log(sigma[use])
+    coef, cov = np.polyfit(lx, ly, 1, cov="unscaled")
+    resid = ly - np.polyval(coef, lx)
+    s2 = float(resid @ resid) / (n - 2)
+    return float(coef[0]), float(math.sqrt(cov[0, 0] * s2)), n
+
+
+# --- analytic clump collisions (Section 3.3) --------------------------------------------------
+
+@njit(cache=True, inline="always")
+def _columns(y, z, b, r2):
+    """Columns of sphere 1 (radius 1, centre y = -b/2) and sphere 2 (r2, y = +b/2)."""
+    d1 = (y + 0.5 * b) ** 2 + z * z
+    d2 = (y - 0.5 * b) ** 2 + z * z
+    s1 = math.sqrt(1.0 - d1) if d1 < 1.0 else 0.0
+    s2 = math.sqrt(r2 * r2 - d2) if d2 < r2 * r2 else 0.0
+    return s1, s2
+
+
+def column_densities(y, z, b, r2=1.0):
+    """Sigma_1, Sigma_2 and the post-shock velocity (eq 3.3, v0 = 1; NaN where no gas) at the
+    points (y, z) of the shock plane."""
+    y, z = np.broadcast_arrays(np.asarray(y, dtype=float), np.asarray(z, dtype=float))
+    s1 = np.sqrt(np.maximum(1.0 - ((y + 0.5 * b) ** 2 + z ** 2), 0.0))
+    s2 = np.sqrt(np.maximum(r2 ** 2 - ((y - 0.5 * b) ** 2 + z ** 2), 0.0))
+    with np.errstate(invalid="ignore"):
+        v = (s1 - s2) / (s1 + s2)
+    return s1, s2, v
+
+
+def overlap_centre(b, r2=1.0):
+    """y of the point of maximum overlap: where min(Sigma_1, Sigma_2) peaks on the line of
+    centres (z = 0). It is concave there, so a golden-section search finds it."""
+    lo = max(-1.0 - 0.5 * b, 0.5 * b - r2)
+    hi = min(1.0 - 0.5 * b, 0.5 * b + r2)
+    if not hi > lo:
+        raise ValueError(f"b={b}, r2={r2}: the clumps do not overlap")
+    g = (math.sqrt(5.0) - 1.0) / 2.0
+
+    def f(y):
+        s1, s2, _ = column_densities(y, 0.0, b, r2)
+        return float(min(s1, s2))
+
+    a, c = lo, hi
+    for _ in range(100):
+        y1 = c - g * (c - a)
+        y2 = a + g * (c - a)
+        if f(y1) < f(y2):
+            a = y1
+        else:
+            c = y2
+    return 0.5 * (a + c)
+
+
+@njit(cache=True, parallel=True)
+def _disk_moments(radii, yc, b, r2, nodes, weights, n_phi):
+    """Mass, mass*v and mass*v^2 within disks of the (increasing) radii centred on (yc, 0):
+    Gauss-Legendre in radius over each annulus, the trapezoid rule (exact for periodic
+    functions up to the kinks at the clump edges) in angle."""
+    nr = radii.shape[0]
+    ann = np.zeros((nr, 3))
+    for k in prange(nr):
+        r_in = radii[k - 1] if k > 0 else 0.0
+        r_out = radii[k]
+        half = 0.5 * (r_out - r_in)
+        mid = 0.5 * (r_out + r_in)
+        m0 = 0.0
+        m1 = 0.0
+        m2 = 0.0
+        for i in range(nodes.shape[0]):
+            s = mid + half * nodes[i]
+            ws = weights[i] * half * s * (2.0 * math.pi / n_phi)
+            for j in range(n_phi):
+                phi = 2.0 * math.pi * (j + 0.5) / n_phi
+                y = yc + s * math.cos(phi)
+                z = s * math.sin(phi)
+                s1, s2 = _columns(y, z, b, r2)
+                if s1 > 0.0 and s2 > 0.0:  # only gas that meets the other clump is shocked
+                    tot = s1 + s2
+                    v = (s1 - s2) / tot
+                    m0 += ws * tot
+                    m1 += ws * tot * v
+                    m2 += ws * tot * v * v
+        ann[k, 0] = m0
+        ann[k, 1] = m1
+        ann[k, 2] = m2
+    return ann
+
+
+def two_clump_dispersion(b, r2=1.0, radii=np.logspace(-2, 0.5, 26), n_radial=48, n_phi=720):
+    """Mass-weighted 1D velocity dispersion of two colliding clumps (Section 3.3.1; v0 = 1,
+    r1 = 1, equal densities) within disks of the given radii centred on the point of maximum
+    overlap (`overlap_centre`). b is the impact parameter, r2 the second clump's radius.
+    Only the shocked gas (where both clumps have a column) counts. Returns an array like
+    `radii` (v0 units); b = 0 with r2 = 1 gives exactly zero.
+    """
+    b = float(b)
+    r2 = float(r2)
+    if not (math.isfinite(b) and b >= 0.0):
+        raise ValueError(f"b={b!r}: the impact parameter must be >= 0")
+    if not (math.isfinite(r2) and r2 > 0.0):
+        raise ValueError(f"r2={r2!r}: must be > 0")
+    radii = np.asarray(radii, dtype=float)
+    if radii.ndim != 1 or np.any(radii <= 0) or np.any(~np.isfinite(radii)):
+        raise ValueError("radii must be a 1D array of positive numbers")
+    order = np.argsort(radii)
+    yc = overlap_centre(b, r2)
+    nodes, weights = np.polynomial.legendre.leggauss(n_radial)
+    ann = _disk_moments(radii[order], yc, b, r2, nodes, weights, int(n_phi))
+    cum = np.cumsum(ann, axis=0)
+    with np.errstate(invalid="ignore"):
+        mean = cum[:, 1] / cum[:, 0]
+        var = np.maximum(cum[:, 2] / cum[:, 0] - mean ** 2, 0.0)
+    out = np.empty_like(radii)
+    out[order] = np.sqrt(var)
+    return out
+
+
+def two_clump_monte_carlo(b, r2, radius, n_points, seed):
+    """Brute-force check of `two_clump_dispersion`: points drawn uniformly in the volume of both
+    spheres (equal density, so equal point masses), each moving with the shock velocity of its
+    column (eq 3.3); the unweighted dispersion of the shocked ones (columns of both clumps) within
+    `radius` of the overlap centre."""
+    rng = np.random.default_rng(seed)
+    n1 = int(round(n_points / (1.0 + r2 ** 3)))
+    pts = []
+    for n, r, yc in ((n1, 1.0, -0.5 * b), (n_points - n1, r2, 0.5 * b)):
+        u = rng.normal(size=(n, 3))
+        u *= (r * rng.uniform(size=n) ** (1.0 / 3.0) / np.linalg.norm(u, axis=1))[:, None]
+        u[:, 1] += yc
+        pts.append(u)
+    p = np.concatenate(pts)
+    s1, s2, v = column_densities(p[:, 1], p[:, 2], b, r2)
+    yc = overlap_centre(b, r2)
+    inside = ((p[:, 1] - yc) ** 2 + p[:, 2] ** 2 < radius ** 2) & (s1 > 0) & (s2 > 0)
+    return float(np.std(v[inside]))
+
+
+def multiple_collision_dispersion(n_collisions, seed, b_pdf="uniform", r2_random=False,
+                                  radii=np.logspace(-2, 0, 21)):
+    """Mean dispersion over many two-clump collisions (Section 3.3.2, Fig 3.16): b drawn on
+    (0, 1) from f(b) = 1 (`b_pdf="uniform"`) or f(b) = b (`"linear"`, b = sqrt(u)), r1 = 1 and
+    r2 = 1 or (r2_random) uniform on (0, 1). Returns (radii, mean sigma, the b and r2 drawn)."""
+    if b_pdf not in ("uniform", "linear"):
+        raise ValueError(f"b_pdf={b_pdf!r}: choose uniform or linear")
+    if not (isinstance(n_collisions, (int, np.integer)) and n_collisions >= 1):
+        raise ValueError(f"n_collisions={n_collisions!r}: must be an integer >= 1")
+    rng = np.random.default_rng(seed)
+    u = rng.uniform(size=n_collisions)
+    bs = u if b_pdf == "uniform" else np.sqrt(u)
+    r2s = rng.uniform(size=n_collisions) if r2_random else np.ones(n_collisions)
+    radii = np.asarray(radii, dtype=float)
+    sig = np.array([two_clump_dispersion(b, r2, radii, n_radial=24, n_phi=360)
+                    for b, r2 in zip(bs, r2s)])
+    return radii, sig.mean(axis=0), bs, r2s

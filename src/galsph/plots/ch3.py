@@ -1,0 +1,735 @@
+"""Figures and tables of thesis Chapter 3 drawn from galsph data.
+
+    fig3_1 ... fig3_16   Figs 3.1-3.16 (PNG, with the CSV of what each plots beside it)
+    table3_1             Table 3.1: our slopes beside the thesis's, with fit and seed errors
+    ch3_cost             the cost of every run (wall time, particle updates)
+    ch3_fractals         fractal dimension by box counting and filling factors, over seeds
+    ch3_mass_loading     mass-loading slopes over seeds beside the thesis's (Section 3.2.6)
+    ch3_convergence      slope against N and against time (PNG + CSV)
+
+Run as `python -m galsph.plots.ch3 PRODUCT --out FILE [--runs DIR ...] [--dispersion CSV ...]
+[--mass-loading CSV ...]`. Every PNG's metadata names the thesis figure and the resolution.
+
+Slopes (`run_slope`): sigma of v_x against size at the scene's measurement time, fitted by
+`fit_slope` from `fit_min_h` median smoothing lengths of the shocked gas (smaller regions are
+not resolved) up to `fit_max`; the analytic curves are fitted over the rising part (see
+`analytic_slopes`).
+"""
+import argparse
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ..analysis.column_density import column_density
+from ..analysis.dispersion import (column_densities, fit_slope, multiple_collision_dispersion,
+                                   two_clump_dispersion)
+from ..analysis.filling import box_counting_dimension, filling_factor
+from ..errors import InputError
+from ..experiments.chapter3 import (SOUND_SPEED, TABLE_3_1, THESIS_N, initial_particles,
+                                    scene_spec, thesis_particles)
+from ..ics.fractals import THESIS_FRACTALS, fractal_dimension, fractal_particles
+from ..io import atomic_write, read_dataset
+
+FIT_MIN_H = 2.0
+FIT_MAX = 0.5
+# Section 3.2.6: semi-analytic slopes over seeds, and the simulation's, as the thesis quotes them
+THESIS_MASS_LOADING = {"clumps0.1": (0.48, 0.03, 0.43), "fractal2.2": (0.43, 0.16, 0.4),
+                       "fractal2.7": (0.25, 0.15, 0.3)}
+COLUMN_RANGE = (90.0, 9e6)  # Fig 3.1: particles per unit area at 2e5 particles
+LABELS = {"uniform": "uniform", "clumps0.1": r"clumps $r_{cl}=0.1$",
+          "clumps0.2": r"clumps $r_{cl}=0.2$", "nested": "clumps 0.4/0.1/0.04",
+          "fractal2.2": "2.2D fractal", "fractal2.7": "2.7D fractal"}
+STYLES = {"uniform": ":", "clumps0.1": "-", "clumps0.2": "-.", "nested": "-",
+          "fractal2.2": "-", "fractal2.7": ":"}
+
+
+# --- helpers ------------------------------------------------------------------------------------
+
+def _save(fig, path, title, description):
+    import matplotlib.pyplot as plt
+
+    with atomic_write(path) as tmp:
+        fig.savefig(tmp, format="png", dpi=120,
+                    metadata={"Title": title, "Description": description, "Software": "galsph"})
+    plt.close(fig)
+
+
+def _write_csv(frame, path):
+    with atomic_write(path) as tmp:
+        frame.to_csv(tmp, index=False, float_format="%.6g")
+
+
+def _snapshot(run_dir, t):
+    return read_dataset(Path(run_dir) / f"t{t:.3f}.nc")
+
+
+def _runs_by_scene(run_dirs):
+    out = {}
+    for d in run_dirs:
+        ds = read_dataset(Path(d) / "t0.000.nc")
+        out[ds.attrs["scene"]] = Path(d)
+    return out
+
+
+def load_dispersion(paths):
+    """All dispersion tables (galsph dispersion output) in one frame."""
+    if not paths:
+        return pd.DataFrame(columns=["scene", "seed", "n_particles", "time", "component",
+                                     "size", "sigma", "h_shocked"])
+    return pd.concat([pd.read_csv(p) for p in paths], ignore_index=True)
+
+
+def run_slope(curve, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX):
+    """(slope, fit error, points, fit range low, high) of one run's sigma(r) at one time."""
+    lo = fit_min_h * float(curve["h_shocked"].iloc[0])
+    alpha, err, n = fit_slope(curve["size"].values, curve["sigma"].values, lo, fit_max)
+    return alpha, err, n, lo, fit_max
+
+
+def _curve(disp, scene, time=None, component="x", seed=None, n=None):
+    sel = disp[(disp.scene == scene) & (disp.component == component)]
+    if seed is not None:
+        sel = sel[sel.seed == seed]
+    if n is not None:
+        sel = sel[sel.n_particles == n]
+    if sel.empty:
+        return sel
+    t = scene_spec(scene)["t_measure"] if time is None else time
+    sel = sel[np.isclose(sel.time, t)]
+    return sel
+
+
+def _mean_curve(disp, scene, component="x", time=None):
+    """sigma(r) averaged over the seeds of a scene at its measurement time (first N found)."""
+    sel = _curve(disp, scene, time, component)
+    if sel.empty:
+        raise InputError(f"no dispersion table of scene {scene} at its measurement time")
+    sel = sel[sel.n_particles == sel.n_particles.iloc[0]]
+    g = sel.groupby("size")
+    return pd.DataFrame({"size": g.size().index, "sigma": g.sigma.mean().values,
+                         "sigma_seed_std": g.sigma.std().values, "n_seeds": g.seed.nunique().values,
+                         "h_shocked": g.h_shocked.mean().values,
+                         "n_particles": g.n_particles.first().values})
+
+
+def _sigma_axes(ax, cs_line=True):
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("size scale r")
+    ax.set_ylabel(r"$\sigma$")
+    if cs_line:
+        ax.axhline(SOUND_SPEED, color="0.6", lw=0.8)
+
+
+def _half_line(ax, r, sigma):
+    """The observed sigma ~ r^0.5 (dashed), through the curve's middle."""
+    good = np.isfinite(sigma)
+    if not good.any():
+        return
+    k = np.flatnonzero(good)[good.sum() // 2]
+    rr = np.array([r[good].min(), r[good].max()])
+    ax.plot(rr, sigma[k] * (rr / r[k]) ** 0.5, "k--", lw=0.8, label=r"$\sigma\propto r^{0.5}$")
+
+
+def _n_text(frames):
+    ns = sorted({int(n) for f in frames for n in f["n_particles"]})
+    return ", ".join(f"{n}" for n in ns)
+
+
+# --- column-density figures (3.1, 3.2, 3.3, 3.8) ------------------------------------------------
+
+def _column_panel(ax, ds, xr, yr, npix=200):
+    """Column density (particles per unit area) of a snapshot in the window xr x yr."""
+    import matplotlib.colors as mcolors
+
+    grid, xe, ye = column_density(ds.x.values, ds.y.values, ds.h.values, xr, yr, npix)
+    scale = ds.sizes["particle"] / THESIS_N
+    lo, hi = COLUMN_RANGE[0] * scale, COLUMN_RANGE[1] * scale
+    ax.imshow(np.clip(grid.T, lo, hi), origin="lower", extent=(*xr, *yr),
+              norm=mcolors.LogNorm(lo, hi), cmap="inferno", aspect="equal")
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+    ax.set_title(f"{ds.attrs['scene']}  t = {ds.attrs['time']:.2f}", fontsize=8)
+    xc = 0.5 * (xe[1:] + xe[:-1])
+    yc = 0.5 * (ye[1:] + ye[:-1])
+    gx, gy = np.meshgrid(xc, yc, indexing="ij")
+    return pd.DataFrame({"scene": ds.attrs["scene"], "time": ds.attrs["time"], "x": gx.ravel(),
+                         "y": gy.ravel(), "column": grid.ravel()})
+
+
+def _column_figure(panels, title):
+    import matplotlib.pyplot as plt
+
+    rows = max(p[0] for p in panels) + 1
+    cols = max(p[1] for p in panels) + 1
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.8 * rows), squeeze=False)
+    frames = [_column_panel(axes[r][c], ds, xr, yr) for r, c, ds, xr, yr in panels]
+    fig.suptitle(title, fontsize=9)
+    fig.tight_layout()
+    return fig, pd.concat(frames, ignore_index=True)
+
+
+def fig3_1(runs, **_):
+    """Fig 3.1: uniform (top) and clumpy r_cl = 0.1 (bottom) gas in the sinusoidal potential,
+    t = 0.15 (2.8 < x < 4.8) and t = 0.25 (3.2 < x < 5.2)."""
+    by = _runs_by_scene(runs)
+    panels = []
+    for r, scene in enumerate(("sp-uniform", "sp-clumps0.1")):
+        panels.append((r, 0, _snapshot(by[scene], 0.15), (2.8, 4.8), (-1, 1)))
+        panels.append((r, 1, _snapshot(by[scene], 0.25), (3.2, 5.2), (-1, 1)))
+    n = panels[0][2].sizes["particle"]
+    fig, frame = _column_figure(panels, f"Fig 3.1 (galsph, N = {n}; thesis 2e5): log column "
+                                        f"density, particles per unit area x N/2e5")
+    return fig, frame, f"thesis Fig 3.1, N = {n} particles (thesis 2e5)"
+
+
+def fig3_2(runs, **_):
+    """Fig 3.2: nested clumps at t = 0 (-1 < x < 1) and t = 0.25 (3.2 < x < 5.2)."""
+    d = _runs_by_scene(runs)["sp-nested"]
+    panels = [(0, 0, _snapshot(d, 0.0), (-1, 1), (-1, 1)),
+              (0, 1, _snapshot(d, 0.25), (3.2, 5.2), (-1, 1))]
+    n = panels[0][2].sizes["particle"]
+    fig, frame = _column_figure(panels, f"Fig 3.2 (galsph, N = {n}; thesis 2e5)")
+    return fig, frame, f"thesis Fig 3.2, N = {n} particles (thesis 2e5)"
+
+
+def fig3_3(runs, **_):
+    """Fig 3.3: the 2.2D fractal at t = 0 (-1.5 < x, y < 1.5) and t = 0.25 (3.2 < x < 5.2)."""
+    d = _runs_by_scene(runs)["sp-fractal2.2"]
+    panels = [(0, 0, _snapshot(d, 0.0), (-1.5, 1.5), (-1.5, 1.5)),
+              (0, 1, _snapshot(d, 0.25), (3.2, 5.2), (-1, 1))]
+    n = panels[0][2].sizes["particle"]
+    fig, frame = _column_figure(panels, f"Fig 3.3 (galsph, N = {n}; thesis ~2e6)")
+    return fig, frame, f"thesis Fig 3.3, N = {n} particles (thesis 1953125)"
+
+
+def fig3_8(runs, **_):
+    """Fig 3.8: the 45 degree oblique shock of clumpy gas at t = 0.2 (2.6 < x < 4.6,
+    -0.8 < y < 1.8)."""
+    d = _runs_by_scene(runs)["sp-oblique45-clumps0.1"]
+    panels = [(0, 0, _snapshot(d, 0.2), (2.6, 4.6), (-0.8, 1.8))]
+    n = panels[0][2].sizes["particle"]
+    fig, frame = _column_figure(panels, f"Fig 3.8 (galsph, N = {n}; thesis 2e5)")
+    return fig, frame, f"thesis Fig 3.8, N = {n} particles (thesis 2e5)"
+
+
+# --- dispersion figures (3.4-3.7, 3.9-3.11) -----------------------------------------------------
+
+def _dispersion_panel(ax, disp, scenes, title):
+    frames = []
+    for scene in scenes:
+        c = _mean_curve(disp, scene)
+        dist = scene_spec(scene)["distribution"]
+        ax.plot(c["size"], c["sigma"], STYLES[dist], color="k" if dist != "clumps0.2" else "C0",
+                label=LABELS[dist])
+        frames.append(c.assign(scene=scene))
+    mid = frames[len(frames) // 2]
+    _half_line(ax, mid["size"].values, mid["sigma"].values)
+    _sigma_axes(ax)
+    ax.set_title(title, fontsize=8)
+    ax.legend(fontsize=7)
+    return frames
+
+
+def _dispersion_figure(disp, panels, name, caption):
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, len(panels), figsize=(4.5 * len(panels), 3.8), squeeze=False)
+    frames = []
+    for ax, (scenes, title) in zip(axes[0], panels):
+        frames += _dispersion_panel(ax, disp, scenes, title)
+    n = _n_text(frames)
+    fig.suptitle(f"{name} (galsph, N = {n})", fontsize=9)
+    fig.tight_layout()
+    return fig, pd.concat(frames, ignore_index=True), f"{caption}, N = {n} particles"
+
+
+def fig3_4(dispersion, **_):
+    """Fig 3.4: sigma(r), shock tubes v0 = 10 c_s (left) and 20 c_s (right)."""
+    disp = load_dispersion(dispersion)
+    panels = [([f"st-m{m}-{d}" for d in ("uniform", "clumps0.1", "clumps0.2")],
+               f"shock tube, v0 = {m} c_s (thesis 'M = {2 * m}')") for m in (10, 20)]
+    return _dispersion_figure(disp, panels, "Fig 3.4", "thesis Fig 3.4 (thesis 2e5)")
+
+
+def fig3_5(dispersion, **_):
+    """Fig 3.5: sigma(r), sinusoidal potential, uniform and clumpy gas."""
+    disp = load_dispersion(dispersion)
+    return _dispersion_figure(disp, [(["sp-uniform", "sp-clumps0.1", "sp-clumps0.2"],
+                                      "sinusoidal potential")], "Fig 3.5",
+                              "thesis Fig 3.5 (thesis 2e5)")
+
+
+def fig3_6(dispersion, **_):
+    """Fig 3.6: sigma(r), nested clumps."""
+    disp = load_dispersion(dispersion)
+    return _dispersion_figure(disp, [(["sp-nested"], "clumps of diameters 0.4, 0.1, 0.04")],
+                              "Fig 3.6", "thesis Fig 3.6 (thesis 2e5)")
+
+
+def fig3_7(dispersion, **_):
+    """Fig 3.7: sigma(r), 2.2D and 2.7D fractals."""
+    disp = load_dispersion(dispersion)
+    return _dispersion_figure(disp, [(["sp-fractal2.2", "sp-fractal2.7"], "fractals")],
+                              "Fig 3.7", "thesis Fig 3.7 (thesis 2e6 and 3e6)")
+
+
+OBLIQUE_SCENES = {45.0: "sp-oblique45-clumps0.1", 30.0: "sp-oblique30-clumps0.1"}
+
+
+def eq3_2_check(disp, fit_min_h=FIT_MIN_H):
+    """sigma_x / sigma_y measured against eq 3.2, max(|s| cos t, c_s) / max(|s| sin t, c_s),
+    with |s| the dispersion along the potential's normal (cos t, sin t), at each size;
+    `resolved` marks r >= fit_min_h h."""
+    rows = []
+    for theta, scene in OBLIQUE_SCENES.items():
+        cx = _mean_curve(disp, scene, "x")
+        cy = _mean_curve(disp, scene, "y")
+        cn = _mean_curve(disp, scene, "normal")
+        t = math.radians(theta)
+        for k in range(len(cx)):
+            s = cn["sigma"].iloc[k]
+            pred = max(s * math.cos(t), SOUND_SPEED) / max(s * math.sin(t), SOUND_SPEED)
+            rows.append({"theta": theta, "size": cx["size"].iloc[k],
+                         "sigma_x": cx["sigma"].iloc[k], "sigma_y": cy["sigma"].iloc[k],
+                         "sigma_normal": s, "ratio_measured": cx["sigma"].iloc[k] / cy["sigma"].iloc[k],
+                         "ratio_eq3_2": pred,
+                         "resolved": bool(cx["size"].iloc[k] >= fit_min_h * cx["h_shocked"].iloc[k]),
+                         "n_particles": int(cx["n_particles"].iloc[k])})
+    return pd.DataFrame(rows)
+
+
+def fig3_9(dispersion, fit_min_h=FIT_MIN_H, **_):
+    """Fig 3.9: sigma_x (solid) and sigma_y (dotted) of the 45 and 30 degree oblique shocks;
+    the CSV also holds the check of eq 3.2."""
+    import matplotlib.pyplot as plt
+
+    disp = load_dispersion(dispersion)
+    frame = eq3_2_check(disp, fit_min_h)
+    fig, axes = plt.subplots(1, 2, figsize=(9, 3.8))
+    for ax, theta in zip(axes, (45.0, 30.0)):
+        f = frame[frame.theta == theta]
+        ax.plot(f["size"], f["sigma_x"], "k-", label=r"$\sigma_x$")
+        ax.plot(f["size"], f["sigma_y"], "k:", label=r"$\sigma_y$")
+        _half_line(ax, f["size"].values, f["sigma_x"].values)
+        _sigma_axes(ax)
+        ax.set_title(f"oblique shock, theta = {theta:g} deg", fontsize=8)
+        ax.legend(fontsize=7)
+    n = int(frame["n_particles"].iloc[0])
+    fig.suptitle(f"Fig 3.9 (galsph, N = {n})", fontsize=9)
+    fig.tight_layout()
+    return fig, frame, f"thesis Fig 3.9, N = {n} particles (thesis 2e5)"
+
+
+def fig3_10(dispersion, **_):
+    """Fig 3.10: the largest line-of-sight dispersion (over sizes) against viewing angle phi
+    (anticlockwise from +x, 10 degree steps) for the 45 (solid) and 30 (dotted) degree shocks."""
+    import matplotlib.pyplot as plt
+
+    disp = load_dispersion(dispersion)
+    rows = []
+    for theta, scene in OBLIQUE_SCENES.items():
+        sel = disp[(disp.scene == scene)
+                   & np.isclose(disp.time, scene_spec(scene)["t_measure"])]
+        for comp, g in sel[sel.component.str.startswith("los")].groupby("component"):
+            m = g.groupby("size").sigma.mean()
+            rows.append({"theta": theta, "phi": float(comp[3:]), "sigma_max": m.max(),
+                         "size_at_max": m.idxmax(), "n_particles": int(g.n_particles.iloc[0])})
+    frame = pd.DataFrame(rows).sort_values(["theta", "phi"])
+    fig, ax = plt.subplots(figsize=(5, 3.8))
+    for theta, style in ((45.0, "k-"), (30.0, "k:")):
+        f = frame[frame.theta == theta]
+        ax.plot(f["phi"], f["sigma_max"], style, label=f"theta = {theta:g} deg")
+    ax.set_xlabel(r"viewing angle $\phi$ (deg)")
+    ax.set_ylabel(r"max $\sigma_{los}$")
+    ax.legend(fontsize=7)
+    n = int(frame["n_particles"].iloc[0])
+    ax.set_title(f"Fig 3.10 (galsph, N = {n})", fontsize=9)
+    fig.tight_layout()
+    return fig, frame, f"thesis Fig 3.10, N = {n} particles (thesis 2e5)"
+
+
+def _load_mass_loading(ml_paths):
+    ml = pd.concat([pd.read_csv(p) for p in ml_paths], ignore_index=True)
+    return ml
+
+
+def mass_loading_slopes(ml, fit_max=FIT_MAX, fit_min_cells=2.0):
+    """Slope of each seed's mass-loading curve, fitted from fit_min_cells cells to fit_max."""
+    rows = []
+    for (dist, seed), g in ml.groupby(["distribution", "seed"]):
+        lo = fit_min_cells * float(g["cell"].iloc[0])
+        a, e, n = fit_slope(g["size"].values, g["sigma"].values, lo, fit_max)
+        rows.append({"distribution": dist, "seed": seed, "slope": a, "fit_error": e,
+                     "n_points": n, "fit_lo": lo, "fit_hi": fit_max,
+                     "n_particles": int(g["n_particles"].iloc[0])})
+    return pd.DataFrame(rows)
+
+
+def fig3_11(dispersion, mass_loading, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX, **_):
+    """Fig 3.11: simulated sigma(r) (solid) and the semi-analytic mass-loading estimate
+    (dotted, seed 1, scaled by the inflow speed 50 c_s) for clumps r_cl = 0.1, 2.2D, 2.7D."""
+    import matplotlib.pyplot as plt
+
+    disp = load_dispersion(dispersion)
+    ml = _load_mass_loading(mass_loading)
+    v_scale = scene_spec("sp-clumps0.1")["v0"]
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
+    frames = []
+    for ax, dist in zip(axes, ("clumps0.1", "fractal2.2", "fractal2.7")):
+        c = _mean_curve(disp, f"sp-{dist}")
+        m = ml[(ml.distribution == dist) & (ml.seed == ml.seed.min())]
+        ax.plot(c["size"], c["sigma"], "k-", label="simulation")
+        ax.plot(m["size"], m["sigma"] * v_scale, "k:", label="mass loading x 50 c_s")
+        _half_line(ax, c["size"].values, c["sigma"].values)
+        _sigma_axes(ax)
+        ax.set_title(LABELS[dist], fontsize=8)
+        ax.legend(fontsize=7)
+        frames.append(pd.DataFrame({"distribution": dist, "kind": "simulation",
+                                    "size": c["size"], "sigma": c["sigma"],
+                                    "n_particles": c["n_particles"]}))
+        frames.append(pd.DataFrame({"distribution": dist, "kind": "mass_loading",
+                                    "size": m["size"], "sigma": m["sigma"] * v_scale,
+                                    "n_particles": m["n_particles"]}))
+    frame = pd.concat(frames, ignore_index=True)
+    fig.suptitle(f"Fig 3.11 (galsph; simulations N = {_n_text(frames[::2])}, mass loading "
+                 f"N = {_n_text(frames[1::2])})", fontsize=9)
+    fig.tight_layout()
+    return fig, frame, ("thesis Fig 3.11; simulations at N = " + _n_text(frames[::2])
+                        + ", mass loading at N = " + _n_text(frames[1::2]))
+
+
+# --- analytic models (3.12-3.16) ---------------------------------------------------------------
+
+ANALYTIC_RADII = np.logspace(-2, 0.3, 24)
+
+
+def overlap_rise_range(b, r2=1.0):
+    """Fit range of a two-clump curve's rising part: from 1/20 to 1/2 of the half-width of the
+    overlap of the two projected clumps along the line of centres (1 - b/2 for r2 = 1; the
+    thesis: the relation flattens for sizes > r - b/2)."""
+    half = 0.5 * (min(1.0 - 0.5 * b, 0.5 * b + r2) - max(-1.0 - 0.5 * b, 0.5 * b - r2))
+    return 0.05 * half, 0.5 * half
+
+
+def fig3_12(**_):
+    """Fig 3.12: the geometry of two colliding clumps (impact parameter b, columns Sigma_1,2)."""
+    import matplotlib.pyplot as plt
+
+    b = 0.5
+    fig, ax = plt.subplots(figsize=(5, 4))
+    t = np.linspace(0, 2 * np.pi, 200)
+    ax.plot(-1.5 + np.cos(t), -0.5 * b + np.sin(t), "k-")
+    ax.plot(1.5 + np.cos(t), 0.5 * b + np.sin(t), "k-")
+    ax.annotate("", (-0.3, -0.5 * b), (-1.2, -0.5 * b), arrowprops={"arrowstyle": "->"})
+    ax.annotate("", (0.3, 0.5 * b), (1.2, 0.5 * b), arrowprops={"arrowstyle": "->"})
+    ax.text(-1.5, -0.5 * b - 0.2, r"$+v_0$", ha="center")
+    ax.text(1.5, 0.5 * b + 0.15, r"$-v_0$", ha="center")
+    ax.plot([0, 0], [-1.6, 1.6], "k--", lw=0.8)
+    ax.annotate("", (2.8, 0.5 * b), (2.8, -0.5 * b), arrowprops={"arrowstyle": "<->"})
+    ax.text(2.9, 0.0, "b", va="center")
+    ax.plot([-2.5, 0.0], [0.1, 0.1], color="C0", lw=3, label=r"$\Sigma_1$ column")
+    ax.plot([0.0, 2.5], [0.1, 0.1], color="C1", lw=3, label=r"$\Sigma_2$ column")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (flow)")
+    ax.set_ylabel("y")
+    ax.legend(fontsize=7, loc="lower right")
+    ax.set_title("Fig 3.12 (galsph): two clumps, r1 = r2 = 1, b = 0.5", fontsize=9)
+    frame = pd.DataFrame({"clump": [1, 2], "x_centre": [-1.5, 1.5], "y_centre": [-b / 2, b / 2],
+                          "radius": [1.0, 1.0], "v": [1.0, -1.0], "b": [b, b]})
+    return fig, frame, "thesis Fig 3.12 (diagram; analytic, no particles)"
+
+
+def fig3_13(**_):
+    """Fig 3.13: columns of each clump and the post-shock velocity (eq 3.3) along y at z = 0,
+    b = 0.5."""
+    import matplotlib.pyplot as plt
+
+    b = 0.5
+    y = np.linspace(-1.6, 1.6, 641)
+    s1, s2, v = column_densities(y, 0.0, b)
+    fig, ax = plt.subplots(figsize=(5, 3.8))
+    ax.plot(y, v, "k-", label=r"$v_s$ (eq 3.3)")
+    ax.plot(y, s1, "k:", label=r"$\Sigma_1$")
+    ax.plot(y, s2, "k--", label=r"$\Sigma_2$")
+    ax.set_xlabel("y")
+    ax.legend(fontsize=7)
+    ax.set_title("Fig 3.13 (galsph, analytic): b = 0.5, z = 0", fontsize=9)
+    fig.tight_layout()
+    return fig, pd.DataFrame({"y": y, "sigma1": s1, "sigma2": s2, "v": v}), \
+        "thesis Fig 3.13 (analytic)"
+
+
+def _analytic_figure(curves, title, caption, thesis_slopes):
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(5, 3.8))
+    styles = [":", "-", "-.", "--"]
+    frames = []
+    for (label, sigma, fit), style, thesis in zip(curves, styles, thesis_slopes):
+        ax.plot(ANALYTIC_RADII, sigma, "k" + style, label=f"{label} (slope {fit[0]:.2f})")
+        frames.append(pd.DataFrame({"curve": label, "radius": ANALYTIC_RADII, "sigma": sigma,
+                                    "slope": fit[0], "slope_error": fit[1], "fit_lo": fit[2],
+                                    "fit_hi": fit[3], "slope_thesis": thesis}))
+    _half_line(ax, ANALYTIC_RADII, curves[1][1])
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("disk radius")
+    ax.set_ylabel(r"$\sigma / v_0$")
+    ax.legend(fontsize=7)
+    ax.set_title(title, fontsize=9)
+    fig.tight_layout()
+    return fig, pd.concat(frames, ignore_index=True), caption
+
+
+def _two_clump_curve(b, r2):
+    sigma = two_clump_dispersion(b, r2, ANALYTIC_RADII)
+    lo, hi = overlap_rise_range(b, r2)
+    a, e, _ = fit_slope(ANALYTIC_RADII, sigma, lo, hi)
+    return sigma, (a, e, lo, hi)
+
+
+def fig3_14(**_):
+    """Fig 3.14: two clumps of radius 1, b = 0.1, 0.5, 1, 1.75."""
+    curves = [(f"b = {b:g}", *_two_clump_curve(b, 1.0)) for b in (0.1, 0.5, 1.0, 1.75)]
+    return _analytic_figure(curves, "Fig 3.14 (galsph, analytic): r1 = r2 = 1",
+                            "thesis Fig 3.14 (analytic, eq 3.3)", [1.0] * 4)
+
+
+def fig3_15(**_):
+    """Fig 3.15: b = 1, r2 = 1, 0.75, 0.5, 0.25."""
+    curves = [(f"r2 = {r2:g}", *_two_clump_curve(1.0, r2)) for r2 in (1.0, 0.75, 0.5, 0.25)]
+    return _analytic_figure(curves, "Fig 3.15 (galsph, analytic): b = 1",
+                            "thesis Fig 3.15 (analytic, eq 3.3)", [1.0] * 4)
+
+
+MULTIPLE_FIT = (0.01, 1.0)  # Fig 3.16 slopes: over the radii the thesis's figures span
+
+
+def fig3_16(n_collisions=200, seed=1, **_):
+    """Fig 3.16: two clumps (b = 0.5) and the mean over many collisions with random b
+    (f(b) = 1), b biased to large values (f(b) = b), and random b and r2."""
+    sig, fit = _two_clump_curve(0.5, 1.0)
+    curves = [("b = 0.5", sig, fit)]
+    for label, pdf, r2r in (("random b", "uniform", False), ("f(b) = b", "linear", False),
+                            ("random b and r2", "uniform", True)):
+        _, s, _, _ = multiple_collision_dispersion(n_collisions, seed, pdf, r2r, ANALYTIC_RADII)
+        a, e, _ = fit_slope(ANALYTIC_RADII, s, *MULTIPLE_FIT)
+        curves.append((label, s, (a, e, *MULTIPLE_FIT)))
+    # Section 3.3.2: r^1 (two clumps), r^0.8 (random b), "slightly flatter" (f(b) = b: no
+    # number), r^0.7 (random b and r2)
+    return _analytic_figure(curves, f"Fig 3.16 (galsph, analytic): {n_collisions} collisions",
+                            f"thesis Fig 3.16 (analytic, {n_collisions} collisions, seed {seed})",
+                            [1.0, 0.8, math.nan, 0.7])
+
+
+# --- tables ----------------------------------------------------------------------------------
+
+def _filling_at(scene, n, seed):
+    spec = scene_spec(scene)
+    x = initial_particles(spec, n, seed)[0]
+    return filling_factor(x, spec["lo"], spec["hi"])
+
+
+def table3_1(runs, dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX):
+    """Table 3.1 with our numbers: F at our N (from the t = 0 snapshot) and at the thesis's N
+    (the same distribution, unsettled), the slope alpha at the measurement time averaged over
+    seeds, its mean fit error and its scatter over seeds, and the slope at the time of the
+    thesis's figures (t = 0.25 for the sinusoidal potential), beside the thesis's F and alpha."""
+    disp = load_dispersion(dispersion)
+    initial = {}
+    for d in runs:
+        ds = read_dataset(Path(d) / "t0.000.nc")
+        spec = scene_spec(ds.attrs["scene"])
+        x = np.stack([ds.x.values, ds.y.values, ds.z.values], axis=1)
+        initial[(ds.attrs["scene"], int(ds.attrs["seed"]), int(ds.attrs["n_particles"]))] = \
+            filling_factor(x, spec["lo"], spec["hi"])
+    rows = []
+    for scene, test, dist, length, f_thesis, mach, a_thesis in TABLE_3_1:
+        keys = [k for k in initial if k[0] == scene]
+        if not keys:
+            continue
+        slopes, errs, seeds, early = [], [], [], []
+        spec = scene_spec(scene)
+        for _, seed, n in keys:
+            c = _curve(disp, scene, seed=seed, n=n)
+            if c.empty:
+                continue
+            a, e, _, lo, hi = run_slope(c, fit_min_h, fit_max)
+            slopes.append(a)
+            errs.append(e)
+            seeds.append(seed)
+            c0 = _curve(disp, scene, spec["t_thesis"], seed=seed, n=n)
+            early.append(run_slope(c0, fit_min_h, fit_max)[0] if not c0.empty else math.nan)
+        seed0 = min(k[1] for k in keys)
+        rows.append({
+            "test": test, "distribution": dist, "scene": scene, "L": length, "mach": mach,
+            "F_thesis_percent": f_thesis,
+            "F_ours_percent": 100 * np.mean([initial[k] for k in keys]),
+            "F_ours_at_thesis_N_percent": 100 * _filling_at(scene, thesis_particles(scene), seed0)
+            if not dist.startswith("fractal") else 100 * filling_factor(
+                fractal_particles(**_fractal_args(dist), n_particles=None, seed=seed0),
+                scene_spec(scene)["lo"], scene_spec(scene)["hi"]),
+            "alpha_thesis": a_thesis, "alpha_ours": float(np.mean(slopes)) if slopes else math.nan,
+            "alpha_fit_error": float(np.mean(errs)) if errs else math.nan,
+            "alpha_seed_std": float(np.std(slopes, ddof=1)) if len(slopes) > 1 else math.nan,
+            "alpha_ours_at_t_thesis": float(np.nanmean(early)) if early else math.nan,
+            "t_thesis": spec["t_thesis"],
+            "n_seeds": len(slopes), "seeds": " ".join(map(str, sorted(seeds))),
+            "n_particles": int(np.mean([k[2] for k in keys])),
+            "n_particles_thesis": thesis_particles(scene),
+            "t_measure": scene_spec(scene)["t_measure"], "fit_hi": fit_max,
+            "fit_lo": fit_min_h * float(_curve(disp, scene, seed=keys[0][1])["h_shocked"].iloc[0])
+            if slopes else math.nan})
+    return pd.DataFrame(rows)
+
+
+def _fractal_args(dist):
+    p = THESIS_FRACTALS[dist[len("fractal"):] + "D"]
+    return {"L": p["L"], "N": p["N"], "H": p["H"], "lo": -1.5, "hi": 1.5}
+
+
+def ch3_cost(runs):
+    """Cost of every run: particles, particle updates, settle and total wall time, updates/s."""
+    rows = []
+    for d in runs:
+        snaps = sorted(Path(d).glob("t*.nc"))
+        last = read_dataset(snaps[-1])
+        a = last.attrs
+        run_wall = a["wall_time_s"] - a["settle_wall_time_s"]
+        rows.append({"scene": a["scene"], "seed": int(a["seed"]), "n_particles": int(a["n_particles"]),
+                     "t_end": float(a["time"]), "particle_updates": int(a["particle_updates"]),
+                     "settle_wall_s": float(a["settle_wall_time_s"]),
+                     "wall_s": float(a["wall_time_s"]),
+                     "updates_per_s": a["particle_updates"] / run_wall if run_wall > 0 else math.nan,
+                     "threads": int(a["threads"])})
+    return pd.DataFrame(rows).sort_values(["scene", "n_particles", "seed"])
+
+
+def ch3_fractals(n_seeds=20):
+    """Fractal dimension by box counting (cube sides 3 L^-k, k = 2 .. H-2: the middle levels,
+    away from the few largest boxes and the point-by-point smallest) and the 32^3 filling
+    factor of the thesis's two fractals, over seeds 1..n_seeds."""
+    rows = []
+    for name, p in THESIS_FRACTALS.items():
+        sides = 3.0 * p["L"] ** -np.arange(2.0, p["H"] - 1.0)
+        for seed in range(1, n_seeds + 1):
+            x = fractal_particles(p["L"], p["N"], p["H"], None, seed)
+            rows.append({"fractal": name, "L": p["L"], "N": p["N"], "H": p["H"], "seed": seed,
+                         "points": x.shape[0], "D_log_N_over_log_L": fractal_dimension(p["L"], p["N"]),
+                         "D_box_counting": box_counting_dimension(x, (-1.5,) * 3, (1.5,) * 3, sides),
+                         "F_percent": 100 * filling_factor(x, (-1.5,) * 3, (1.5,) * 3),
+                         "F_thesis_percent": 10 if name == "2.2D" else 23})
+    return pd.DataFrame(rows)
+
+
+def ch3_mass_loading(mass_loading, dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX):
+    """Mass-loading slopes over seeds (mean, std) and our simulation's slope, beside the
+    thesis's (Section 3.2.6)."""
+    slopes = mass_loading_slopes(_load_mass_loading(mass_loading), fit_max)
+    disp = load_dispersion(dispersion)
+    rows = []
+    for dist, g in slopes.groupby("distribution"):
+        sim = []
+        c = _curve(disp, f"sp-{dist}")
+        for seed in sorted(c.seed.unique()):
+            sim.append(run_slope(c[c.seed == seed], fit_min_h, fit_max)[0])
+        t_mean, t_std, t_sim = THESIS_MASS_LOADING[dist]
+        rows.append({"distribution": dist, "n_seeds": len(g), "slope_mean": g.slope.mean(),
+                     "slope_std": g.slope.std(ddof=1), "thesis_mean": t_mean, "thesis_std": t_std,
+                     "simulation_slope": float(np.mean(sim)) if sim else math.nan,
+                     "thesis_simulation_slope": t_sim,
+                     "n_particles": int(g.n_particles.iloc[0]), "fit_lo": g.fit_lo.iloc[0],
+                     "fit_hi": fit_max})
+    return pd.DataFrame(rows)
+
+
+def ch3_convergence(dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX, **_):
+    """Slope against N (at each scene's measurement time) and against time (at each N) for
+    every run with a dispersion table."""
+    import matplotlib.pyplot as plt
+
+    disp = load_dispersion(dispersion)
+    disp = disp[disp.component == "x"]
+    rows = []
+    for (scene, seed, n, t), c in disp.groupby(["scene", "seed", "n_particles", "time"]):
+        a, e, npts, lo, hi = run_slope(c, fit_min_h, fit_max)
+        rows.append({"scene": scene, "seed": seed, "n_particles": n, "time": t, "slope": a,
+                     "fit_error": e, "fit_lo": lo, "fit_hi": hi,
+                     "t_measure": scene_spec(scene)["t_measure"]})
+    frame = pd.DataFrame(rows)
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    multi = frame.groupby("scene").n_particles.nunique()
+    for k, scene in enumerate(multi[multi > 1].index):
+        f = frame[(frame.scene == scene) & np.isclose(frame.time, frame.t_measure)
+                  & (frame.seed == frame.seed.min())].sort_values("n_particles")
+        axes[0].errorbar(f.n_particles, f.slope, f.fit_error, marker="o", capsize=2,
+                         label=scene, color=f"C{k}")
+        for n, g in frame[(frame.scene == scene) & (frame.seed == frame.seed.min())].groupby(
+                "n_particles"):
+            g = g.sort_values("time")
+            axes[1].plot(g.time, g.slope, marker="o", color=f"C{k}",
+                         alpha=0.4 + 0.6 * n / frame.n_particles.max(),
+                         label=f"{scene} N={n}")
+    axes[0].set_xscale("log")
+    axes[0].set_xlabel("N particles")
+    axes[0].set_ylabel(r"slope $\alpha$ at the measurement time")
+    axes[1].set_xlabel("time")
+    axes[1].set_ylabel(r"slope $\alpha$")
+    for ax in axes:
+        ax.legend(fontsize=6)
+    fig.suptitle("Chapter 3 convergence (galsph): slope of sigma(r) against N and time",
+                 fontsize=9)
+    fig.tight_layout()
+    return fig, frame, "galsph convergence chart (no thesis figure); N as listed in the CSV"
+
+
+FIGURES = {f"fig3_{k}": globals()[f"fig3_{k}"] for k in range(1, 17)}
+FIGURES["ch3_convergence"] = ch3_convergence
+TABLES = ("table3_1", "ch3_cost", "ch3_fractals", "ch3_mass_loading")
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="python -m galsph.plots.ch3",
+                                     description=__doc__.splitlines()[0])
+    parser.add_argument("product", choices=list(FIGURES) + list(TABLES))
+    parser.add_argument("--out", required=True)
+    parser.add_argument("--runs", nargs="*", default=[])
+    parser.add_argument("--dispersion", nargs="*", default=[])
+    parser.add_argument("--mass-loading", nargs="*", default=[])
+    parser.add_argument("--fit-min-h", type=float, default=FIT_MIN_H)
+    parser.add_argument("--fit-max", type=float, default=FIT_MAX)
+    parser.add_argument("--n-collisions", type=int, default=200)
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--n-seeds", type=int, default=20)
+    args = parser.parse_args(argv)
+    out = Path(args.out)
+    try:
+        if args.product in TABLES:
+            kwargs = {"table3_1": dict(runs=args.runs, dispersion=args.dispersion,
+                                       fit_min_h=args.fit_min_h, fit_max=args.fit_max),
+                      "ch3_cost": dict(runs=args.runs),
+                      "ch3_fractals": dict(n_seeds=args.n_seeds),
+                      "ch3_mass_loading": dict(mass_loading=args.mass_loading,
+                                               dispersion=args.dispersion,
+                                               fit_min_h=args.fit_min_h, fit_max=args.fit_max),
+                      }[args.product]
+            _write_csv(globals()[args.product](**kwargs), out)
+            return 0
+        fig, frame, caption = FIGURES[args.product](
+            runs=args.runs, dispersion=args.dispersion, mass_loading=args.mass_loading,
+            fit_min_h=args.fit_min_h, fit_max=args.fit_max, n_collisions=args.n_collisions,
+            seed=args.seed)
+    except (InputError, KeyError, FileNotFoundError) as err:
+        print(f"galsph.plots.ch3: error: {err}", file=sys.stderr)
+        return 2
+    _write_csv(frame, out.with_suffix(".csv"))
+    _save(fig, out, f"galsph {args.product}", caption)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
