@@ -1,0 +1,213 @@
+"""The SPH runs of a gas disk in the spiral potential (thesis Sections 4.5-4.6 and 6.1).
+
+Isothermal gas between 5 and 10 kpc, evolved in the fixed potential of Section 4.3 (disk, halo,
+four-armed Cox & Gomez spiral) without self-gravity, from initial conditions made by
+`galsph ics`.  Every particle keeps its temperature: one for a single-phase run (10, 50, 100,
+1000, 10^4 K), or 100 K and 10^4 K for the two-phase run of Section 6.1.  Sound speeds follow
+from the temperatures with `units.sound_speed` (mean molecular weight `units.MU_GAS`).
+
+Units: positions kpc, velocities km/s, masses Msun; the engine's time unit is kpc/(km/s)
+(`units.KPC_PER_KMS_IN_MYR` Myr); snapshots give time in Myr and density in Msun pc^-3.
+The thesis does not state its viscosity: we use its standard SPH code (alpha = 1, beta = 2).
+"""
+import csv
+import logging
+import math
+import time
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from .. import units
+from ..errors import InputError
+from ..parallel import set_threads
+from ..io import Checkpointer, provenance, read_dataset, snapshot_dataset, write_dataset
+from ..potentials import GalacticPotential
+from ..sph import Simulation, SPHParameters
+from ..sph.runner import run
+
+log = logging.getLogger(__name__)
+
+# the engine's density unit is Msun kpc^-3; snapshots store Msun pc^-3
+DISK_UNITS = {"length": "kpc", "velocity": "km s-1", "mass": "Msun", "density": "Msun pc-3",
+              "energy": "km2 s-2", "time": "Myr"}
+DT_MAX_MYR = 2.0  # upper bound on the largest block step
+SNAPSHOT_NAME = "snapshot_{:07.2f}Myr.nc"
+
+
+class PotentialInEngineTime:
+    """A potential taking t in Myr, seen by the engine, whose time unit is kpc/(km/s)."""
+
+    def __init__(self, potential):
+        self.potential = potential
+
+    def acceleration(self, x, y, z, t):
+        return self.potential.acceleration(x, y, z, t * units.KPC_PER_KMS_IN_MYR)
+
+    def phi(self, x, y, z, t):
+        return self.potential.phi(x, y, z, t * units.KPC_PER_KMS_IN_MYR)
+
+
+def snapshot_times(t_end, every):
+    """Output times in Myr: every `every` Myr from 0 to t_end (t_end included)."""
+    n = int(round(t_end / every))
+    if not math.isclose(n * every, t_end, rel_tol=1e-9) or n < 1:
+        raise InputError(f"t_end={t_end} Myr is not a whole number of snapshot intervals "
+                         f"({every} Myr)")
+    return [k * every for k in range(n + 1)]
+
+
+def snapshot_path(out_dir, t_myr):
+    return Path(out_dir) / SNAPSHOT_NAME.format(t_myr)
+
+
+def temperatures(ics, temperature, two_phase):
+    """Per-particle temperatures (K): one for all, or the two phases stored in the ICs."""
+    if (temperature is None) == (not two_phase):
+        raise InputError("give either a temperature or --two-phase")
+    if two_phase:
+        if "temperature" not in ics:
+            raise InputError("--two-phase needs initial conditions with a `temperature` per "
+                             "particle (galsph ics --two-phase)")
+        t = ics["temperature"].values.astype(np.float64)
+        if np.unique(t).size < 2:
+            raise InputError("--two-phase: the initial conditions hold a single temperature")
+    else:
+        if not (math.isfinite(temperature) and temperature > 0):
+            raise InputError(f"temperature={temperature!r}: must be a positive number of K")
+        t = np.full(ics.sizes["particle"], float(temperature))
+    return t
+
+
+def setup_disk(ics, temperature=None, two_phase=False, snapshot_every=10.0, potential=None,
+               **sph_options):
+    """The Simulation of a disk run from an initial-conditions Dataset (galsph ics output)."""
+    for name in ("x", "y", "z", "vx", "vy", "vz", "mass"):
+        if name not in ics:
+            raise InputError(f"initial conditions lack the variable {name!r}")
+    temp = temperatures(ics, temperature, two_phase)
+    steps = math.ceil(snapshot_every / DT_MAX_MYR - 1e-9)
+    options = {"scheme": "sph", "alpha": 1.0, "integrator": "leapfrog"}
+    options.update({k: v for k, v in sph_options.items() if v is not None})
+    try:
+        params = SPHParameters(ndim=3, eos="isothermal",
+                               dt_max=snapshot_every / steps / units.KPC_PER_KMS_IN_MYR,
+                               **options)
+    except (TypeError, ValueError) as exc:
+        raise InputError(str(exc)) from None
+    x = np.stack([ics[a].values for a in ("x", "y", "z")], axis=1)
+    v = np.stack([ics[a].values for a in ("vx", "vy", "vz")], axis=1)
+    h = ics["h"].values if "h" in ics else None
+    pot = potential if potential is not None else GalacticPotential()
+    t0 = float(ics.attrs.get("time", 0.0)) / units.KPC_PER_KMS_IN_MYR
+    try:
+        return Simulation(x, v, ics["mass"].values, params, h=h, cs=units.sound_speed(temp),
+                          ids=ics["particle"].values, external=PotentialInEngineTime(pot),
+                          t0=t0), temp
+    except ValueError as exc:
+        raise InputError(str(exc)) from None
+
+
+def angular_momentum_z(sim):
+    """Total L_z = sum m (x v_y - y v_x) in Msun kpc km/s (negative: clockwise rotation)."""
+    return float(np.sum(sim.mass * (sim.x[:, 0] * sim.v[:, 1] - sim.x[:, 1] * sim.v[:, 0])))
+
+
+def run_disk(ics, out_dir, t_end, snapshot_every=10.0, temperature=None, two_phase=False,
+             potential_options=None, threads=None, progress=False, checkpoint_every=600.0,
+             **sph_options):
+    """Run a disk to `t_end` Myr, writing a snapshot every `snapshot_every` Myr into `out_dir`.
+
+    `ics` is a Dataset or the path of one; the potential is the one stored with it (its
+    `potential` attribute, as written by `galsph ics`) unless `potential_options` are given.  Writes `snapshot_<t>Myr.nc` (variables of the
+    snapshot schema plus `temperature` and `phase`, in DISK_UNITS), `run_log.csv`
+    (one row per snapshot: wall time per Myr, evaluations, time spent in each pass since the
+    start or resume, timestep-bin histogram, neighbour statistics, total L_z) and checkpoints in `out_dir/checkpoints`, from which a killed run
+    resumes (removed, with their folder, when the run completes).  Returns the snapshot paths.
+    """
+    set_threads(threads)
+    if not (snapshot_every > 0 and t_end > 0):
+        raise InputError("t_end and snapshot_every must be positive (Myr)")
+    if not isinstance(ics, (str, Path)):
+        ics_ds = ics
+    else:
+        ics_ds = read_dataset(ics)
+    times = snapshot_times(t_end, snapshot_every)
+    if potential_options is None:  # the potential the initial conditions were settled in
+        potential_options = yaml.safe_load(ics_ds.attrs.get("potential", "")) or {}
+    try:
+        pot = GalacticPotential(**potential_options)
+    except (TypeError, ValueError) as exc:
+        raise InputError(f"potential: {exc}") from None
+    initial, temp = setup_disk(ics_ds, temperature, two_phase, snapshot_every, pot, **sph_options)
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    config = {"experiment": "disk", "thesis_section": "4.5", "t_end_myr": float(t_end),
+              "snapshot_every_myr": float(snapshot_every),
+              "temperature_k": None if two_phase else float(temperature),
+              "two_phase": bool(two_phase), "potential": dict(potential_options),
+              "sph": initial.params.as_dict(), "mu": units.MU_GAS,
+              "ics_config": str(ics_ds.attrs.get("config", "")), "n_particles": initial.n}
+    prov = provenance(config)
+    phase = ics_ds["phase"].values if "phase" in ics_ds else np.zeros(initial.n, dtype=np.int8)
+    log_path = out_dir / "run_log.csv"
+    if Checkpointer(out_dir / "checkpoints").latest() is None:
+        log_path.unlink(missing_ok=True)  # a fresh start, not a resume: a fresh log
+    wall_start = time.perf_counter()
+    last = {"wall": wall_start, "t": float(times[0])}
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=float(t_end), unit="Myr", desc=f"disk {temperature or 'two-phase'} K",
+                   bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} Myr [{elapsed}<{remaining}]")
+
+    def report(t_code):
+        bar.update(t_code * units.KPC_PER_KMS_IN_MYR - bar.n)
+
+    def write_snapshot(sim):
+        t_myr = sim.time * units.KPC_PER_KMS_IN_MYR
+        stats = sim.neighbour_stats()
+        attrs = {"experiment": "disk", "thesis_section": "4.5", "n_particles": sim.n,
+                 "temperature_k": -1.0 if two_phase else float(temperature),
+                 "two_phase": int(two_phase), "lz_total": angular_momentum_z(sim),
+                 "neighbours_mean": stats["mean"], "neighbours_min": stats["min"],
+                 "neighbours_max": stats["max"], **prov}
+        extra = {"temperature": (temp, "K", "gas temperature (fixed, isothermal)"),
+                 "phase": (phase, "1", "0: single phase or warm, 1: cold (two-phase run)")}
+        ds = snapshot_dataset(sim, DISK_UNITS, attrs, extra=extra)
+        ds["rho"] = ds["rho"] * units.MSUN_KPC3_IN_MSUN_PC3
+        ds["rho"].attrs.update(units="Msun pc-3", long_name="SPH density (eq 2.5)")
+        ds.attrs["time"] = t_myr
+        write_dataset(ds, snapshot_path(out_dir, t_myr))
+        now = time.perf_counter()
+        row = {"time_myr": round(t_myr, 6), "wall_s": round(now - wall_start, 3),
+               "wall_per_myr_s": round((now - last["wall"]) / max(t_myr - last["t"], 1e-12), 4)
+               if t_myr > last["t"] else 0.0,
+               "n_evaluations": sim.n_evaluations, "particle_updates": sim.particle_updates,
+               "lz_total": angular_momentum_z(sim), "neighbours_mean": round(stats["mean"], 2),
+               "neighbours_min": stats["min"], "neighbours_max": stats["max"],
+               **{f"t_{k}_s": round(v, 3) for k, v in sim.timers.items()},
+               "bins": " ".join(str(int(c)) for c in sim.bin_histogram())}
+        last.update(wall=now, t=t_myr)
+        new = not log_path.exists()
+        with log_path.open("a", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=list(row))
+            if new:
+                writer.writeheader()
+            writer.writerow(row)
+        log.info("t = %.2f Myr: %s", t_myr, {k: row[k] for k in ("wall_per_myr_s", "bins")})
+
+    code_times = [t / units.KPC_PER_KMS_IN_MYR for t in times]
+    try:
+        run(lambda: initial, config, code_times[-1], output_times=code_times[:-1],
+            on_output=write_snapshot, checkpoint_dir=out_dir / "checkpoints",
+            checkpoint_every=checkpoint_every, progress=report if bar else None,
+            external=PotentialInEngineTime(pot))
+    finally:
+        if bar is not None:
+            bar.close()
+    Checkpointer(out_dir / "checkpoints").clear()
+    (out_dir / "checkpoints").rmdir()
+    return [snapshot_path(out_dir, t) for t in times]

@@ -1,0 +1,89 @@
+"""The disk-run stage: snapshots, log, resume, bad input (thesis Sections 4.5, 6.1)."""
+import numpy as np
+import pytest
+import xarray as xr
+
+from galsph.errors import InputError
+from galsph.experiments.disk import run_disk, snapshot_path
+from galsph.io import read_dataset
+from galsph.potentials import GalacticPotential
+
+
+def tiny_ics(n=1500, two_phase=False, seed=4):
+    """A small disk on circular orbits of the axisymmetric potential (not settled)."""
+    rng = np.random.default_rng(seed)
+    r = np.sqrt(rng.uniform(49, 64, n))
+    phi = rng.uniform(0, 2 * np.pi, n)
+    x, y, z = r * np.cos(phi), r * np.sin(phi), rng.normal(scale=0.1, size=n)
+    ax, ay, _ = GalacticPotential(spiral=False).acceleration(x, y, np.zeros(n), 0.0)
+    vc = np.sqrt(r * np.hypot(ax, ay))
+    data = {"x": x, "y": y, "z": z, "vx": vc * np.sin(phi), "vy": -vc * np.cos(phi),
+            "vz": rng.normal(scale=5.0, size=n), "mass": np.full(n, 1e8 / n)}
+    if two_phase:
+        data["temperature"] = np.where(rng.random(n) < 0.5, 100.0, 1e4)
+        data["phase"] = (data["temperature"] == 100.0).astype(np.int8)
+    return xr.Dataset({k: ("particle", v) for k, v in data.items()},
+                      coords={"particle": np.arange(n)}, attrs={"time": 0.0})
+
+
+def test_snapshots_and_log(tmp_path):
+    paths = run_disk(tiny_ics(), tmp_path, t_end=4.0, snapshot_every=2.0, temperature=50.0)
+    assert paths == [snapshot_path(tmp_path, t) for t in (0.0, 2.0, 4.0)]
+    ds = read_dataset(paths[-1])
+    assert ds.attrs["time"] == pytest.approx(4.0) and ds.attrs["time_units"] == "Myr"
+    assert ds.x.attrs["units"] == "kpc" and ds.vx.attrs["units"] == "km s-1"
+    assert ds.rho.attrs["units"] == "Msun pc-3" and ds.temperature.attrs["units"] == "K"
+    assert np.all(ds.temperature.values == 50.0)
+    r = np.hypot(ds.x.values, ds.y.values)
+    assert 6.0 < r.min() and r.max() < 9.0  # gas stays on its orbits over 4 Myr
+    # clockwise rotation: L_z < 0 and conserved to a percent over a short time without arms
+    log = np.genfromtxt(tmp_path / "run_log.csv", delimiter=",", names=True, dtype=None,
+                        encoding=None)
+    assert len(log) == 3 and np.all(log["lz_total"] < 0)
+    assert abs(log["lz_total"][-1] / log["lz_total"][0] - 1) < 0.01
+    assert not (tmp_path / "checkpoints").exists()  # removed when complete
+
+
+def test_two_phase_keeps_each_particle_temperature(tmp_path):
+    ics = tiny_ics(two_phase=True)
+    paths = run_disk(ics, tmp_path, t_end=2.0, snapshot_every=2.0, two_phase=True)
+    ds = read_dataset(paths[-1])
+    assert np.array_equal(ds.temperature.values, ics.temperature.values)
+    assert set(np.unique(ds.temperature.values)) == {100.0, 1e4}
+
+
+@pytest.mark.parametrize("kwargs,match", [
+    (dict(), "either a temperature or --two-phase"),
+    (dict(temperature=-5.0), "temperature"),
+    (dict(two_phase=True), "needs initial conditions with a `temperature`"),
+    (dict(temperature=50.0, snapshot_every=3.0), "whole number of snapshot intervals"),
+    (dict(temperature=50.0, scheme="gsph"), "unknown scheme"),
+])
+def test_bad_input_writes_nothing(tmp_path, kwargs, match):
+    with pytest.raises(InputError, match=match):
+        run_disk(tiny_ics(200), tmp_path / "out", t_end=4.0,
+                 **{"snapshot_every": 2.0, **kwargs})
+    assert not (tmp_path / "out").exists()
+
+
+def test_killed_run_resumes_to_the_same_snapshots(tmp_path, monkeypatch):
+    ics = tiny_ics()
+    straight = run_disk(ics, tmp_path / "a", t_end=6.0, snapshot_every=2.0, temperature=1e3)
+    import galsph.experiments.disk as disk
+    real_write = disk.write_dataset
+    calls = []
+
+    def dies_at_third_snapshot(ds, path):
+        calls.append(path)
+        if len(calls) == 3:
+            raise KeyboardInterrupt
+        return real_write(ds, path)
+    monkeypatch.setattr(disk, "write_dataset", dies_at_third_snapshot)
+    with pytest.raises(KeyboardInterrupt):
+        run_disk(ics, tmp_path / "b", t_end=6.0, snapshot_every=2.0, temperature=1e3)
+    monkeypatch.setattr(disk, "write_dataset", real_write)
+    assert list((tmp_path / "b" / "checkpoints").glob("*.h5"))
+    resumed = run_disk(ics, tmp_path / "b", t_end=6.0, snapshot_every=2.0, temperature=1e3)
+    for a, b in zip(straight, resumed):
+        da, db = read_dataset(a), read_dataset(b)
+        xr.testing.assert_equal(da, db)  # values bit for bit (attrs such as `created` aside)
