@@ -68,7 +68,8 @@ def make_particles(case, n, seed=1):
     return x, v, np.full(x.shape[0], 1.0 / x.shape[0])
 
 
-def _cpu_name():
+def cpu_name():
+    """The CPU model, for the benchmark CSVs."""
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
             if line.startswith("model name"):
@@ -116,7 +117,7 @@ def run_case(case, n, threads, repeats=5):
             "updates_per_s": round(updates / wall), "bytes_per_particle":
             round(max(peak_rss - base_rss, 0) / sim.n), **{
                 f"t_{key}_s": round(val / repeats, 5) for key, val in sim.timers.items()},
-            "t_evaluation_s": round(wall / repeats, 5), "cpu": _cpu_name(),
+            "t_evaluation_s": round(wall / repeats, 5), "cpu": cpu_name(),
             "galsph_version": __version__, "git_commit": git_commit()}
 
 
@@ -158,7 +159,7 @@ def run_disk_case(n, temperature, threads, integrator="leapfrog", warm_myr=10.0,
             **{f"t_{key}_s": round(val / timed_myr, 4) for key, val in sim.timers.items()},
             "rebuilds": sim.n_rebuilds - rebuilds0,
             "bins": " ".join(str(int(c)) for c in sim.bin_histogram()),
-            "cpu": _cpu_name(), "galsph_version": __version__, "git_commit": git_commit()}
+            "cpu": cpu_name(), "galsph_version": __version__, "git_commit": git_commit()}
 
 
 def append_row(path, row, columns=COLUMNS):

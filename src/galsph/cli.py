@@ -80,6 +80,15 @@ def _set_threads(parser, threads):
         parser.error(str(err).replace(f"threads={threads!r}", f"--threads {threads}"))
 
 
+def _add_long_run_options(p):
+    """--threads, --checkpoint-every and --progress of the stages that run for a long time."""
+    p.add_argument("--threads", type=int, metavar="N", help="numba threads")
+    p.add_argument("--checkpoint-every", type=float, default=600.0, metavar="SECONDS",
+                   help="wall-clock seconds between checkpoints (default 600)")
+    p.add_argument("--progress", action=argparse.BooleanOptionalAction,
+                   help="show a progress bar (default: when stderr is a terminal)")
+
+
 # --- shocktube: thesis Section 2.3 --------------------------------------------------------------
 
 _SHOCKTUBE_REQUIRED = ("scheme", "lattice", "eos", "v0", "resolution", "t_end", "out")
@@ -488,11 +497,7 @@ def _add_ch3_run(subparsers):
                    help="settling time in sound crossings of the clump radius (2)")
     p.add_argument("--settle-segments", type=int, default=8, metavar="K",
                    help="velocity resets while settling (8)")
-    p.add_argument("--threads", type=int, metavar="N", help="numba threads")
-    p.add_argument("--checkpoint-every", type=float, default=600.0, metavar="SECONDS",
-                   help="wall-clock seconds between checkpoints (600)")
-    p.add_argument("--progress", action=argparse.BooleanOptionalAction,
-                   help="show a progress bar (default: when stderr is a terminal)")
+    _add_long_run_options(p)
     p.set_defaults(run=_run_ch3_run, parser=p)
 
 
@@ -734,11 +739,7 @@ def _add_disk(subparsers):
                    help="time integrator (default leapfrog)")
     p.add_argument("--alpha", type=float, metavar="A", help="viscosity alpha (default 1)")
     p.add_argument("--courant", type=float, metavar="C", help="Courant factor (default 0.3)")
-    p.add_argument("--threads", type=int, metavar="N", help="numba threads")
-    p.add_argument("--checkpoint-every", type=float, default=600.0, metavar="SECONDS",
-                   help="wall-clock seconds between checkpoints (default 600)")
-    p.add_argument("--progress", action=argparse.BooleanOptionalAction,
-                   help="show a progress bar (default: when stderr is a terminal)")
+    _add_long_run_options(p)
     p.set_defaults(run=_run_disk, parser=p)
 
 

@@ -17,7 +17,6 @@ unit is seconds per particle-snapshot (one particle advanced over one snapshot i
 """
 import argparse
 import csv
-import platform
 import sys
 import tempfile
 import time
@@ -26,19 +25,12 @@ from pathlib import Path
 import numpy as np
 
 from .. import __version__, units
+from ..bench import cpu_name
 
 COLUMNS = ("case", "n", "frames", "threads", "column_time", "substeps", "seconds",
            "s_per_particle_snapshot", "cpu", "galsph_version")
 
 
-def _cpu():
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
 
 
 def _best(fn, repeats):
@@ -131,7 +123,7 @@ def append_rows(path, rows):
         if new:
             writer.writeheader()
         for row in rows:
-            writer.writerow({**{k: "" for k in COLUMNS}, **row, "cpu": _cpu(),
+            writer.writerow({**{k: "" for k in COLUMNS}, **row, "cpu": cpu_name(),
                              "galsph_version": __version__})
 
 

@@ -45,10 +45,10 @@ import numpy as np
 
 from ..analysis.dispersion import dispersion_curve
 from ..errors import InputError
-from ..parallel import set_threads
 from ..ics.clumps import lattice_in_box, nested_clumps, uniform_clumps
 from ..ics.fractals import THESIS_FRACTALS, fractal_particles
 from ..io import provenance, snapshot_dataset
+from ..parallel import set_threads
 from ..potentials.sinusoid import SinusoidalPotential
 from ..sph import Box, Simulation, SPHParameters
 from ..sph.boundaries import PERIODIC

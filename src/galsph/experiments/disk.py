@@ -21,8 +21,8 @@ import yaml
 
 from .. import units
 from ..errors import InputError
-from ..parallel import set_threads
 from ..io import Checkpointer, provenance, read_dataset, snapshot_dataset, write_dataset
+from ..parallel import set_threads
 from ..potentials import GalacticPotential
 from ..sph import Simulation, SPHParameters
 from ..sph.runner import run
@@ -175,7 +175,8 @@ def run_disk(ics, out_dir, t_end, snapshot_every=10.0, temperature=None, two_pha
                  "neighbours_mean": stats["mean"], "neighbours_min": stats["min"],
                  "neighbours_max": stats["max"], **prov}
         extra = {"temperature": (temp, "K", "gas temperature (fixed, isothermal)"),
-                 "phase": (phase, "1", "0: single phase or warm, 1: cold (two-phase run)")}
+                 "phase": (phase, "1", "two-phase run: 0 cold, 1 warm (as in the ICs); "
+                           "0 in a single-phase run")}
         ds = snapshot_dataset(sim, DISK_UNITS, attrs, extra=extra)
         ds["rho"] = ds["rho"] * units.MSUN_KPC3_IN_MSUN_PC3
         ds["rho"].attrs.update(units="Msun pc-3", long_name="SPH density (eq 2.5)")

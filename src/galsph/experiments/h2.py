@@ -27,8 +27,8 @@ from .. import units
 from ..chem import columns as chem_columns
 from ..chem import h2 as chem
 from ..errors import InputError
-from ..parallel import set_threads
 from ..io import provenance
+from ..parallel import set_threads
 
 log = logging.getLogger(__name__)
 

@@ -29,9 +29,9 @@ import xarray as xr
 import yaml
 
 from ..errors import InputError
-from ..parallel import set_threads
 from ..ics.disk import annulus_positions, circular_velocities
 from ..io import provenance
+from ..parallel import set_threads
 from ..potentials import GalacticPotential
 from ..potentials.orbits import integrate_orbits, jacobi_integral
 

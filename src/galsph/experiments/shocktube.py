@@ -30,9 +30,9 @@ from ..analysis.penetration import crossed_fraction, penetrated_layers, penetrat
 from ..analysis.shocks import (isothermal_shock_speed, shock_state,  # noqa: F401 (re-exported)
                                sound_speed)
 from ..errors import InputError, SimulationError
-from ..parallel import set_threads
 from ..ics.lattice import LATTICES, colliding_flow_lattice
 from ..io import provenance, snapshot_dataset
+from ..parallel import set_threads
 from ..sph import Box, SCHEMES, Simulation, SPHParameters
 from ..sph.parameters import EOS_KINDS
 from ..sph.runner import run

@@ -539,7 +539,10 @@ def _axis_lines(table, axis, other):
     return {v: table[np.isclose(table[other], v)].sort_values(axis) for v in fixed}
 
 
-def fig5_8(table, out):
+def _sweep_axes(table, solid, dotted):
+    """Two panels, `solid` and `dotted` columns against disk mass (left) and photodissociation
+    rate (right); black where the other factor is 1, grey otherwise. `solid` and `dotted` are
+    (column, label(other, value)) pairs. Returns (fig, axes)."""
     plt = _plt()
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), sharey=True)
     for ax, axis, other, xlabel, scale in (
@@ -550,12 +553,18 @@ def fig5_8(table, out):
         for v, sub in _axis_lines(table, axis, other).items():
             main = math.isclose(v, 1.0)
             kw = {"color": "k" if main else "0.6", "lw": 1.5 if main else 0.8}
-            ax.loglog(sub[axis] * scale, sub["max_h2_mass_msun"], "-", marker="o", ms=3,
-                      label=f"max ({other.split('_')[0]} x {v:g})" if main else None, **kw)
-            ax.loglog(sub[axis] * scale, sub["final_h2_mass_msun"], ":", marker="s", ms=3,
-                      label=f"final ({other.split('_')[0]} x {v:g})" if main else None, **kw)
+            for (column, label), style, marker in ((solid, "-", "o"), (dotted, ":", "s")):
+                ax.loglog(sub[axis] * scale, sub[column], style, marker=marker, ms=3,
+                          label=label(other.split("_")[0], v) if main else None, **kw)
         ax.set_xlabel(xlabel)
         ax.legend(fontsize=7)
+    return fig, axes
+
+
+def fig5_8(table, out):
+    fig, axes = _sweep_axes(table,
+                            ("max_h2_mass_msun", lambda other, v: f"max ({other} x {v:g})"),
+                            ("final_h2_mass_msun", lambda other, v: f"final ({other} x {v:g})"))
     axes[0].set_ylabel(r"H$_2$ mass [M$_\odot$]")
     n = int(table["n_particles"].iloc[0])
     fig.suptitle(f"H$_2$ mass against disk mass and photodissociation rate, N = {n:,} "
@@ -588,22 +597,8 @@ def fig5_8(table, out):
 
 
 def fig5_9(table, out):
-    plt = _plt()
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), sharey=True)
-    for ax, axis, other, xlabel, scale in (
-            (axes[0], "disk_mass_factor", "photodissociation_factor", r"disk mass [M$_\odot$]",
-             DISK_MASS),
-            (axes[1], "photodissociation_factor", "disk_mass_factor",
-             r"photodissociation rate / $\zeta_{diss}(0)$", 1.0)):
-        for v, sub in _axis_lines(table, axis, other).items():
-            main = math.isclose(v, 1.0)
-            kw = {"color": "k" if main else "0.6", "lw": 1.5 if main else 0.8}
-            ax.loglog(sub[axis] * scale, sub["arm_h2_fraction"], "-", marker="o", ms=3,
-                      label="arm" if main else None, **kw)
-            ax.loglog(sub[axis] * scale, sub["interarm_h2_fraction"], ":", marker="s", ms=3,
-                      label="interarm" if main else None, **kw)
-        ax.set_xlabel(xlabel)
-        ax.legend(fontsize=8)
+    fig, axes = _sweep_axes(table, ("arm_h2_fraction", lambda other, v: "arm"),
+                            ("interarm_h2_fraction", lambda other, v: "interarm"))
     axes[0].set_ylabel(r"H$_2$ fraction (end of the run)")
     n = int(table["n_particles"].iloc[0])
     fig.suptitle(f"Arm and interarm H$_2$ fraction, N = {n:,} (grey: the other factor not 1; "

@@ -28,9 +28,7 @@ T_SPLIT = 1000.0  # K: cold below, warm above (the phases are 100 K and 10^4 K)
 
 
 def _cold(snap):
-    """True for the cold particles of a two-phase snapshot, from each particle's temperature
-    (the `phase` flag is not used: the ICs write 0 for cold, while galsph disk's long_name
-    says 0 is warm)."""
+    """True for the cold particles of a two-phase snapshot, from each particle's temperature."""
     if "temperature" not in snap.ds:
         raise InputError(f"{snap.path}: not a two-phase snapshot (no `temperature`)")
     t = snap.ds["temperature"].values

@@ -23,9 +23,7 @@ COLD_BELOW = 1000.0  # K: the cold phase of Section 6.1 is 100 K, the warm 1e4 K
 
 
 def cold_gas(frame):
-    """The cold (100 K) particles of a two-phase frame, by temperature (the `phase` labels of
-    the snapshots are not used: galsph.ics.disk marks the cold gas 0, the disk snapshots'
-    long_name says 1)."""
+    """The cold (100 K) particles of a two-phase frame, by temperature."""
     return frame["temperature"] < COLD_BELOW
 
 

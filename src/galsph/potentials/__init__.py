@@ -1,9 +1,10 @@
-"""External potentials: the galactic disk, halo and spiral of thesis Section 4.3.
+"""External potentials: the galactic disk, halo and spiral of thesis Section 4.3, and the
+sinusoidal potential of eq 3.1.
 
 `GalacticPotential()` has the thesis defaults; `pot.phi(x, y, z, t)` is in (km/s)^2 and
 `pot.acceleration(x, y, z, t)` in (km/s)^2/kpc for x, y, z in kpc and t in Myr.
 """
 from .galactic import CoxGomezSpiral, GalacticPotential, Halo, LogarithmicDisk
-from .sinusoid import SinusoidalPotential  # noqa: F401 (thesis eq 3.1)
+from .sinusoid import SinusoidalPotential
 
-__all__ = ["CoxGomezSpiral", "GalacticPotential", "Halo", "LogarithmicDisk"]
+__all__ = ["CoxGomezSpiral", "GalacticPotential", "Halo", "LogarithmicDisk", "SinusoidalPotential"]
