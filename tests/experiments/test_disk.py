@@ -67,6 +67,8 @@ def test_bad_input_writes_nothing(tmp_path, kwargs, match):
 
 
 def test_killed_run_resumes_to_the_same_snapshots(tmp_path, monkeypatch):
+    """Killed at its third snapshot, its snapshots then deleted, the run resumes from its
+    checkpoint and ends with every snapshot equal to an uninterrupted run's."""
     ics = tiny_ics()
     straight = run_disk(ics, tmp_path / "a", t_end=6.0, snapshot_every=2.0, temperature=1e3)
     import galsph.experiments.disk as disk
@@ -83,7 +85,10 @@ def test_killed_run_resumes_to_the_same_snapshots(tmp_path, monkeypatch):
         run_disk(ics, tmp_path / "b", t_end=6.0, snapshot_every=2.0, temperature=1e3)
     monkeypatch.setattr(disk, "write_dataset", real_write)
     assert list((tmp_path / "b" / "checkpoints").glob("*.h5"))
+    for path in (tmp_path / "b").glob("snapshot_*.nc"):
+        path.unlink()  # as Snakemake does with the outputs of a job it runs again
     resumed = run_disk(ics, tmp_path / "b", t_end=6.0, snapshot_every=2.0, temperature=1e3)
+    assert not (tmp_path / "b" / "checkpoints").exists()
     for a, b in zip(straight, resumed):
         da, db = read_dataset(a), read_dataset(b)
         xr.testing.assert_equal(da, db)  # values bit for bit (attrs such as `created` aside)

@@ -13,6 +13,8 @@ The thesis does not state its viscosity: we use its standard SPH code (alpha = 1
 import csv
 import logging
 import math
+import os
+import shutil
 import time
 from pathlib import Path
 
@@ -60,6 +62,20 @@ def snapshot_times(t_end, every):
 
 def snapshot_path(out_dir, t_myr):
     return Path(out_dir) / SNAPSHOT_NAME.format(t_myr)
+
+
+def _link(source, target, replace):
+    """Hard-link `source` to `target` (a copy where links are not possible); an existing
+    `target` is replaced or, with replace=False, kept."""
+    if target.exists():
+        if not replace:
+            return
+        target.unlink()
+    target.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        os.link(source, target)
+    except OSError:
+        shutil.copy2(source, target)
 
 
 def temperatures(ics, temperature, two_phase):
@@ -123,8 +139,12 @@ def run_disk(ics, out_dir, t_end, snapshot_every=10.0, temperature=None, two_pha
     `potential` attribute, as written by `galsph ics`) unless `potential_options` are given.  Writes `snapshot_<t>Myr.nc` (variables of the
     snapshot schema plus `temperature` and `phase`, in DISK_UNITS), `run_log.csv`
     (one row per snapshot: wall time per Myr, evaluations, time spent in each pass since the
-    start or resume, timestep-bin histogram, neighbour statistics, total L_z) and checkpoints in `out_dir/checkpoints`, from which a killed run
-    resumes (removed, with their folder, when the run completes).  Returns the snapshot paths.
+    start or resume, timestep-bin histogram, neighbour statistics, total L_z) and checkpoints
+    in `out_dir/checkpoints`, from which a killed run resumes (removed, with their folder, when
+    the run completes).  Every snapshot written is also linked into `checkpoints/delivered/`,
+    so that a resumed run restores the snapshots from before its checkpoint even when they
+    were deleted meanwhile (Snakemake deletes a job's outputs before running it again).
+    Returns the snapshot paths.
     """
     set_threads(threads)
     if not (snapshot_every > 0 and t_end > 0):
@@ -152,8 +172,13 @@ def run_disk(ics, out_dir, t_end, snapshot_every=10.0, temperature=None, two_pha
     prov = provenance(config)
     phase = ics_ds["phase"].values if "phase" in ics_ds else np.zeros(initial.n, dtype=np.int8)
     log_path = out_dir / "run_log.csv"
+    delivered = out_dir / "checkpoints" / "delivered"
     if Checkpointer(out_dir / "checkpoints").latest() is None:
         log_path.unlink(missing_ok=True)  # a fresh start, not a resume: a fresh log
+        shutil.rmtree(delivered, ignore_errors=True)
+    else:
+        for kept in sorted(delivered.glob("snapshot_*Myr.nc")):
+            _link(kept, out_dir / kept.name, replace=False)
     wall_start = time.perf_counter()
     last = {"wall": wall_start, "t": float(times[0])}
     bar = None
@@ -181,7 +206,9 @@ def run_disk(ics, out_dir, t_end, snapshot_every=10.0, temperature=None, two_pha
         ds["rho"] = ds["rho"] * units.MSUN_KPC3_IN_MSUN_PC3
         ds["rho"].attrs.update(units="Msun pc-3", long_name="SPH density (eq 2.5)")
         ds.attrs["time"] = t_myr
-        write_dataset(ds, snapshot_path(out_dir, t_myr))
+        path = snapshot_path(out_dir, t_myr)
+        write_dataset(ds, path)
+        _link(path, delivered / path.name, replace=True)
         now = time.perf_counter()
         row = {"time_myr": round(t_myr, 6), "wall_s": round(now - wall_start, 3),
                "wall_per_myr_s": round((now - last["wall"]) / max(t_myr - last["t"], 1e-12), 4)
@@ -210,5 +237,6 @@ def run_disk(ics, out_dir, t_end, snapshot_every=10.0, temperature=None, two_pha
         if bar is not None:
             bar.close()
     Checkpointer(out_dir / "checkpoints").clear()
+    shutil.rmtree(delivered, ignore_errors=True)
     (out_dir / "checkpoints").rmdir()
     return [snapshot_path(out_dir, t) for t in times]
