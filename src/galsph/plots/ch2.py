@@ -384,6 +384,7 @@ def speed_accuracy(snapshots, histories=(), window=1.0):
                             textcoords="offset points", xytext=(3, 3))
         ax.set_xscale("log")
         ax.set_yscale("log")
+        ax.xaxis.set_minor_formatter(plt.NullFormatter())  # crowded on a short decade
     front = df[df.pareto].sort_values("wall_time_s")
     axes[0].plot(front.wall_time_s, front.l1, color="k", lw=3, alpha=0.2, label="Pareto front")
     axes[0].set_xlabel(f"wall-clock time [s] ({int(df.threads.max())} thread(s))")
