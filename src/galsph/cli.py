@@ -947,6 +947,104 @@ def _run_h2_parcel(args):
     return 0
 
 
+# --- clumps: thesis Sections 6.2.1-6.2.2 (molecular cloud catalogues, CF1 and CF2) ------------
+
+def _add_clumps(subparsers):
+    p = subparsers.add_parser(
+        "clumps",
+        help="molecular cloud catalogue of one snapshot, CF1 or CF2 (thesis Section 6.2)",
+        description="Find the H2 clumps of one disk snapshot with the grid finder CF1 (H2 mass "
+        "binned by particle position, density threshold) or CF2 (kernel-rendered H2 column, "
+        "clumpfind) of Section 6.2.1, and write their catalogue (masses, radii, velocity "
+        "dispersion, virial parameter, arm or interarm; dimension clump) as netCDF, with a CSV "
+        "of the same clumps beside it.",
+    )
+    p.add_argument("--h2", metavar="FILE.nc", help="H2 dataset of `galsph h2`")
+    p.add_argument("--time", type=float, metavar="MYR", help="snapshot time (Myr)")
+    p.add_argument("--method", choices=["cf1", "cf2"], help="clump finder")
+    p.add_argument("--out", metavar="CATALOGUE.nc", help="output netCDF (a .csv is written "
+                   "beside it)")
+    p.add_argument("--snapshot", metavar="FILE.nc",
+                   help="the disk snapshot at --time (default: snapshot_<t>Myr.nc in --run-dir)")
+    p.add_argument("--run-dir", metavar="DIR",
+                   help="folder of the disk run (default: results/disk/<run> of the H2 "
+                   "dataset's `run`, relative to the current directory)")
+    p.add_argument("--extent", type=float, nargs=4, default=[-10.0, 10.0, -10.0, 10.0],
+                   metavar=("XMIN", "XMAX", "YMIN", "YMAX"),
+                   help="the grid (kpc, default -10 10 -10 10)")
+    p.add_argument("--cell-pc", type=float, default=5.0, metavar="PC",
+                   help="grid cell (pc, default 5, Section 6.2.2)")
+    p.add_argument("--threshold", type=float, metavar="T",
+                   help="cf1: Msun of H2 per cell (default 100); cf2: H2 column in g cm^-2 "
+                   "(default 0.001), Section 6.2.2")
+    p.add_argument("--connectivity", type=int, choices=[4, 8], default=8,
+                   help="cell neighbours: sides (4) or sides and corners (8, default)")
+    p.add_argument("--rule", choices=["highest", "nearest"], default="highest",
+                   help="cf2: a cell touching several clumps joins the highest peak (default) "
+                   "or the nearest (Williams et al. 1994)")
+    p.add_argument("--threads", type=int, metavar="N", help="numba threads")
+    p.set_defaults(run=_run_clumps, parser=p)
+
+
+def _run_clumps(args):
+    p = args.parser
+    for flag in ("h2", "time", "method", "out"):
+        if getattr(args, flag) is None:
+            p.error(f"--{flag} is required")
+    out = _checked_output(p, args.out)
+    _finite_number(p, "--time", args.time)
+    _finite_number(p, "--cell-pc", args.cell_pc, 0.0)
+    if args.threshold is not None:
+        _finite_number(p, "--threshold", args.threshold, 0.0)
+    x_min, x_max, y_min, y_max = args.extent
+    if not (all(math.isfinite(v) for v in args.extent) and x_max > x_min and y_max > y_min):
+        p.error(f"--extent {' '.join(f'{v:g}' for v in args.extent)}: needs finite "
+                "XMIN < XMAX and YMIN < YMAX")
+    if not Path(args.h2).is_file():
+        p.error(f"--h2 {args.h2}: no such file")
+    _set_threads(p, args.threads)
+
+    from galsph.errors import InputError
+    from galsph.experiments.clumps import catalogue_table, cloud_catalogue, h2_time_index
+    from galsph.experiments.disk import snapshot_path
+    from galsph.io import atomic_write, read_dataset, write_dataset
+
+    try:
+        h2 = read_dataset(args.h2)
+        h2_time_index(h2, args.time)
+    except InputError as err:
+        p.error(f"--h2 {args.h2}: {err}")
+    if args.snapshot is not None:
+        snap = Path(args.snapshot)
+        if not snap.is_file():
+            p.error(f"--snapshot {snap}: no such file")
+    else:
+        if args.run_dir is not None:
+            run_dir = Path(args.run_dir)
+        else:
+            run = str(h2.attrs.get("run", ""))
+            if not run:
+                p.error(f"--h2 {args.h2}: has no `run` attribute; give --snapshot or --run-dir")
+            run_dir = Path("results") / "disk" / run
+        snap = snapshot_path(run_dir, args.time)
+        if not snap.is_file():
+            p.error(f"no snapshot at {args.time:g} Myr: {snap} does not exist (give --snapshot "
+                    "or --run-dir)")
+    try:
+        ds = cloud_catalogue(h2, snap, args.method, time_myr=args.time,
+                             extent=tuple(args.extent), cell_pc=args.cell_pc,
+                             threshold=args.threshold, connectivity=args.connectivity,
+                             rule=args.rule)
+    except InputError as err:
+        p.error(str(err))
+    write_dataset(ds, out)
+    csv = out.with_suffix(".csv")
+    with atomic_write(csv) as tmp:
+        catalogue_table(ds).to_csv(tmp, index=False, float_format="%.6g")
+    log.info("wrote %s (%d clumps) and %s", out, ds.sizes["clump"], csv)
+    return 0
+
+
 def build_parser():
     """The `galsph` argument parser, one subparser per stage."""
     parser = _Parser(prog="galsph", description=__doc__.splitlines()[0])
@@ -962,6 +1060,7 @@ def build_parser():
     _add_mass_loading(subparsers)
     _add_h2(subparsers)
     _add_h2_parcel(subparsers)
+    _add_clumps(subparsers)
     return parser
 
 
