@@ -16,6 +16,7 @@ include: "workflow/rules/disk.smk"
 include: "workflow/rules/chapter3.smk"
 include: "workflow/rules/h2.smk"
 include: "workflow/rules/figures_ch4.smk"
+include: "workflow/rules/clumps.smk"
 
 
 rule all:
@@ -27,4 +28,5 @@ rule all:
         ch3_targets(),
         h2_targets(),
         ch4_targets(),
+        clump_targets(),
     default_target: True

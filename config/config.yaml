@@ -149,3 +149,29 @@ chapter4:
   convergence: [conv-T50-n25000, conv-T50-n50000, T50]
   settled: 100000
   threads: 2
+# Molecular cloud catalogues and their figures (thesis Sections 5.4, 6.2.1-6.2.3;
+# workflow/rules/clumps.smk; every key: workflow/schemas/config.schema.yaml). CF1 and CF2 on the
+# two-phase and 50 K runs at 100 Myr and the two-phase run at 200 Myr, 5 pc cells, thresholds
+# 100 Msun per cell (CF1) and 0.001 g cm^-2 (CF2). The section of Figs 6.7-6.8 is a 1.2 x 1.2 kpc
+# box centred on the arm at R = 7.5 kpc, azimuth -162 deg (x = -7.2, y = -2.3 kpc), where the H2
+# of both runs peaks at 100 Myr; Fig 6.9 is over the quarter x < 0, y < 0. The l-v catalogues:
+# CF1 at 10 Msun per cell on the 50 K and two-phase runs at 100 Myr.
+clumps:
+  threads: 2
+  catalogues:
+    - {run: two-phase, time: 100, method: cf1}
+    - {run: two-phase, time: 100, method: cf2}
+    - {run: T50, time: 100, method: cf1}
+    - {run: T50, time: 100, method: cf2}
+    - {run: two-phase, time: 200, method: cf1}
+    - {run: two-phase, time: 200, method: cf2}
+  cell_pc: 5
+  thresholds: {cf1: 100, cf2: 0.001}
+  min_particles: 30
+  two_phase_run: two-phase
+  single_run: T50
+  time: 100
+  late_time: 200
+  section: [-7.8, -6.6, -2.9, -1.7]
+  quarter: [-10.0, 0.0, -10.0, 0.0]
+  lv: {runs: [T50], two_phase_run: two-phase, time: 100, threshold: 10}

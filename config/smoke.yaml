@@ -105,3 +105,23 @@ chapter4:
   settled: 2000
   fig4_10_t_end: 10.0
   threads: 1
+# Cloud catalogues of the two tiny disk runs (both have their H2 above): CF1 and CF2 at 2 Myr,
+# the 50 K run again at 4 Myr, thresholds lowered to suit 2000 particles (1e9 / 2000 Msun each).
+clumps:
+  threads: 1
+  catalogues:
+    - {run: smoke-two-phase, time: 2, method: cf1}
+    - {run: smoke-two-phase, time: 2, method: cf2}
+    - {run: smoke-T50, time: 2, method: cf1}
+    - {run: smoke-T50, time: 2, method: cf2}
+    - {run: smoke-T50, time: 4, method: cf1}
+  cell_pc: 50
+  thresholds: {cf1: 1, cf2: 1.0e-6}
+  min_particles: 2
+  two_phase_run: smoke-two-phase
+  single_run: smoke-T50
+  time: 2
+  late_time: 2
+  section: [-9.0, -3.0, -6.0, 0.0]
+  quarter: [-10.0, 0.0, -10.0, 0.0]
+  lv: {runs: [smoke-T50], two_phase_run: smoke-two-phase, time: 2, threshold: 1}

@@ -247,3 +247,26 @@ chapter4:
   threads: 4
   mem_mb: 32000
   runtime: 240
+# Molecular cloud catalogues at the thesis's particle numbers: the thesis's runs, times,
+# thresholds and cell (Sections 5.4, 6.2.2); the section of Figs 6.7-6.8 on the arm at 7.5 kpc.
+clumps:
+  threads: 4
+  mem_mb: 32000
+  runtime: 120
+  catalogues:
+    - {run: two-phase, time: 100, method: cf1}
+    - {run: two-phase, time: 100, method: cf2}
+    - {run: T50, time: 100, method: cf1}
+    - {run: T50, time: 100, method: cf2}
+    - {run: two-phase, time: 200, method: cf1}
+    - {run: two-phase, time: 200, method: cf2}
+  cell_pc: 5
+  thresholds: {cf1: 100, cf2: 0.001}
+  min_particles: 30
+  two_phase_run: two-phase
+  single_run: T50
+  time: 100
+  late_time: 200
+  section: [-7.8, -6.6, -2.9, -1.7]
+  quarter: [-10.0, 0.0, -10.0, 0.0]
+  lv: {runs: [T50], two_phase_run: two-phase, time: 100, threshold: 10}

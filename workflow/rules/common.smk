@@ -443,3 +443,115 @@ def h2_variant_items():
         items.append((f"{run}:default", h2_path(run)))
         items += [(f"{run}:{v}", h2_variant_path(run, v)) for v in H2_VARIANTS]
     return items
+
+
+# --- molecular cloud catalogues and their figures (workflow/rules/clumps.smk) ------------------
+
+CLUMPS = config["clumps"]
+CLUMPS_LV = CLUMPS["lv"]
+
+
+def clump_time(t):
+    """The time (Myr) as it appears in a catalogue's file name: 100, 2, 7.5."""
+    return f"{float(t):g}"
+
+
+def clump_path(run, method, t):
+    return f"results/clumps/{run}/{method}_t{clump_time(t)}.nc"
+
+
+def clump_lv_path(run, t):
+    return f"results/clumps/{run}/lv_t{clump_time(t)}.nc"
+
+
+def clump_run_ok(run):
+    """A run can have catalogues: a configured disk run, H2 post-processing on."""
+    return bool(CLUMPS["enabled"] and H2["enabled"] and run in DISK_RUNS)
+
+
+def clump_snapshot(run, t):
+    """The snapshot of `run` at t Myr; a clear error if the run has none then."""
+    times = disk_times(DISK_RUNS[run])
+    if not any(abs(float(t) - s) < 1e-6 for s in times):
+        raise ValueError(f"config clumps: run {run} has no snapshot at {t} Myr (its snapshots: "
+                         f"{times[0]}-{times[-1]} every {DISK_RUNS[run]['snapshot_every']} Myr)")
+    return disk_snapshot(run, t)
+
+
+def _clump_catalogues():
+    """(run, method, time) of every catalogue: config clumps.catalogues and those the figures
+    need, leaving out the runs that are not disk runs."""
+    items = [(c["run"], c["method"], float(c["time"])) for c in CLUMPS["catalogues"]]
+    for run in (CLUMPS["two_phase_run"], CLUMPS["single_run"]):
+        items.append((run, "cf1", float(CLUMPS["time"])))
+    items = [item for item in dict.fromkeys(items) if clump_run_ok(item[0])]
+    for run, _, t in items:
+        clump_snapshot(run, t)  # the error now, not at the job
+    return items
+
+
+CLUMP_CATALOGUES = _clump_catalogues()
+CLUMP_TWO = CLUMPS["two_phase_run"] if clump_run_ok(CLUMPS["two_phase_run"]) else None
+CLUMP_SINGLE = CLUMPS["single_run"] if clump_run_ok(CLUMPS["single_run"]) else None
+CLUMP_LV_SINGLE = [r for r in CLUMPS_LV["runs"] if clump_run_ok(r)]
+CLUMP_LV_TWO = CLUMPS_LV["two_phase_run"] if (CLUMPS_LV["two_phase_run"]
+                                              and clump_run_ok(CLUMPS_LV["two_phase_run"])) else None
+for _run in CLUMP_LV_SINGLE + ([CLUMP_LV_TWO] if CLUMP_LV_TWO else []):
+    clump_snapshot(_run, CLUMPS_LV["time"])
+
+
+def clump_catalogue_paths():
+    """Every catalogue of config clumps (the slopes and summary read them all)."""
+    return [clump_path(run, method, t) for run, method, t in CLUMP_CATALOGUES]
+
+
+def clump_figure_catalogue(role):
+    """The CF1 catalogue at clumps.time of the two-phase ("two") or single-phase run."""
+    run = CLUMP_TWO if role == "two" else CLUMP_SINGLE
+    return clump_path(run, "cf1", CLUMPS["time"])
+
+
+# product: (runs it needs: "two", "single")
+CLUMP_FIGURES = {"fig6_7": ("two",), "fig6_8": ("single",), "fig6_9": ("two", "single"),
+                 "fig6_10": ("two", "single"), "fig6_11": ("two",), "fig6_12": ("two",)}
+
+
+def clump_figures():
+    """The cloud figures whose runs the config has."""
+    have = {"two": CLUMP_TWO, "single": CLUMP_SINGLE}
+    return [f for f, roles in CLUMP_FIGURES.items() if all(have[r] for r in roles)]
+
+
+def clump_lv_figures():
+    """(figure, run) of the l-v figures the config allows."""
+    figures = []
+    if CLUMP_LV_SINGLE:
+        figures += [(f, CLUMP_LV_SINGLE[0]) for f in ("fig5_11", "fig5_12", "fig5_13",
+                                                      "fig5_14")]
+    if CLUMP_LV_TWO:
+        figures.append(("fig6_13", CLUMP_LV_TWO))
+    return figures
+
+
+def clump_figure_outputs(name):
+    """png, csv and numbers of a cloud figure."""
+    return {"png": f"results/figures/{name}.png", "csv": f"results/figures/{name}.csv",
+            "numbers": f"results/figures/{name}_numbers.csv"}
+
+
+def clump_lv_catalogues():
+    return [clump_lv_path(r, CLUMPS_LV["time"]) for r in
+            dict.fromkeys(CLUMP_LV_SINGLE + ([CLUMP_LV_TWO] if CLUMP_LV_TWO else []))]
+
+
+def clump_targets():
+    """Every catalogue, cloud figure and table the config allows (none with clumps.enabled
+    false)."""
+    if not CLUMP_CATALOGUES and not clump_lv_catalogues():
+        return []
+    paths = clump_catalogue_paths() + clump_lv_catalogues()
+    paths += [f"results/figures/{f}.png" for f in clump_figures()]
+    paths += [f"results/figures/{f}.png" for f, _ in clump_lv_figures()]
+    if CLUMP_CATALOGUES:
+        paths += ["results/tables/cloud_spectra.csv", "results/tables/clumps_summary.csv"]
+    return list(dict.fromkeys(paths))

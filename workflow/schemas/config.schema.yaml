@@ -394,6 +394,92 @@ properties:
       threads: {type: integer, minimum: 1, default: 2, description: numba threads per product}
       mem_mb: {type: integer, minimum: 1, default: 4000, description: memory per product (MB)}
       runtime: {type: integer, minimum: 1, default: 30, description: wall time per product (minutes)}
+  clumps:
+    description: >
+      Molecular cloud catalogues (galsph clumps, thesis Sections 5.4, 6.2.1-6.2.3) and their
+      figures and tables (workflow/rules/clumps.smk): results/clumps/<run>/<method>_t<time>.nc.
+      A catalogue whose run is not in disk.runs (or with h2.enabled false) is left out, and with
+      it every product that needs it.
+    type: object
+    default: {}
+    additionalProperties: false
+    properties:
+      enabled: {type: boolean, default: true, description: "false: no clump rules or targets"}
+      threads: {type: integer, minimum: 1, default: 2, description: numba threads per job}
+      mem_mb: {type: integer, minimum: 1, default: 4000, description: memory per job (MB)}
+      runtime: {type: integer, minimum: 1, default: 30, description: wall time per job (minutes)}
+      catalogues:
+        description: >
+          the catalogues to build, one per (run, time, method); all of them feed the slopes
+          table (results/tables/cloud_spectra.csv) and results/tables/clumps_summary.csv
+        type: array
+        default:
+          - {run: two-phase, time: 100, method: cf1}
+          - {run: two-phase, time: 100, method: cf2}
+          - {run: T50, time: 100, method: cf1}
+          - {run: T50, time: 100, method: cf2}
+          - {run: two-phase, time: 200, method: cf1}
+          - {run: two-phase, time: 200, method: cf2}
+        items:
+          type: object
+          additionalProperties: false
+          required: [run, time, method]
+          properties:
+            run: {type: string, description: a run of disk.runs (with its H2 at the default point)}
+            time: {type: number, minimum: 0, description: "snapshot time (Myr)"}
+            method: {enum: [cf1, cf2], description: "grid finder CF1 (threshold) or CF2 (clumpfind)"}
+      cell_pc: {type: number, exclusiveMinimum: 0, default: 5, description: "grid cell (pc), Section 6.2.2"}
+      thresholds:
+        description: the finder thresholds (Section 6.2.2, both ~4 Msun pc^-2 on 5 pc cells)
+        type: object
+        default: {}
+        additionalProperties: false
+        properties:
+          cf1: {type: number, exclusiveMinimum: 0, default: 100, description: "Msun of H2 per cell"}
+          cf2: {type: number, exclusiveMinimum: 0, default: 0.001, description: "H2 column (g cm^-2)"}
+      connectivity: {enum: [4, 8], default: 8, description: "cell neighbours: sides (4) or sides and corners (8)"}
+      min_particles: {type: integer, minimum: 1, default: 30, description: "clumps with more than this many particles are the thesis's resolved clumps (Figs 6.7-6.12)"}
+      two_phase_run: {type: string, default: two-phase, description: "the two-phase run of Figs 6.7, 6.9-6.12 (its CF1 catalogue at `time`)"}
+      single_run: {type: string, default: T50, description: "the single-phase (50 K) run of Figs 6.8-6.10"}
+      time: {type: number, minimum: 0, default: 100, description: "Myr of the figures' catalogues (thesis: 100)"}
+      late_time: {type: number, minimum: 0, default: 200, description: "Myr of the later two-phase numbers of clumps_summary.csv (thesis: 200)"}
+      section:
+        description: >
+          the 1.2 x 1.2 kpc section of Figs 6.7-6.8 (x_min, x_max, y_min, y_max, kpc, snapshot
+          frame; the thesis does not say where): default a box on an arm at R = 7.5 kpc,
+          azimuth -162 deg, where the H2 of both runs peaks at 100 Myr
+        type: array
+        minItems: 4
+        maxItems: 4
+        items: {type: number}
+        default: [-7.8, -6.6, -2.9, -1.7]
+      quarter:
+        description: the quarter of the disk of Fig 6.9 (x_min, x_max, y_min, y_max, kpc)
+        type: array
+        minItems: 4
+        maxItems: 4
+        items: {type: number}
+        default: [-10.0, 0.0, -10.0, 0.0]
+      lv:
+        description: >
+          the l-v catalogues (Section 5.4: CF1, 5 pc cells, cells over 10 Msun of H2) and the
+          l-v figures 5.11-5.14 (single-phase runs) and 6.13 (two-phase run);
+          results/clumps/<run>/lv_t<time>.nc
+        type: object
+        default: {}
+        additionalProperties: false
+        properties:
+          runs: {type: array, items: {type: string}, default: [T50], description: "single-phase runs (the first gives Figs 5.11-5.14)"}
+          two_phase_run: {type: [string, "null"], default: two-phase, description: "the run of Fig 6.13 (null: none)"}
+          time: {type: number, minimum: 0, default: 100, description: "snapshot time (Myr)"}
+          threshold: {type: number, exclusiveMinimum: 0, default: 10, description: "Msun of H2 per cell"}
+          extent:
+            description: the grid of the l-v catalogues (kpc)
+            type: array
+            minItems: 4
+            maxItems: 4
+            items: {type: number}
+            default: [-10.0, 10.0, -10.0, 10.0]
 $defs:
   ics_set:
     type: object
