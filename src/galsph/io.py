@@ -89,6 +89,16 @@ def read_dataset(path):
         raise InputError(f"{path} is not a readable netCDF dataset ({exc})") from None
 
 
+def as_dataset(ds_or_path, what):
+    """`ds_or_path` itself if it is a Dataset, else the dataset read from that path;
+    InputError (naming `what`) for anything else."""
+    if isinstance(ds_or_path, xr.Dataset):
+        return ds_or_path
+    if isinstance(ds_or_path, (str, Path)):
+        return read_dataset(ds_or_path)
+    raise InputError(f"{what}: expected a Dataset or a path, got {type(ds_or_path).__name__}")
+
+
 def write_checkpoint(path, arrays, attrs):
     """Write arrays and scalar/string attributes to an HDF5 checkpoint atomically."""
     with atomic_write(path) as tmp, h5py.File(tmp, "w") as f:

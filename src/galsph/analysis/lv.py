@@ -36,25 +36,15 @@ import math
 from pathlib import Path
 
 import numpy as np
-import xarray as xr
 
 from ..errors import InputError
+from ..io import as_dataset
 
 LSR_SUN = (0.0, 6.5)    # kpc, "comparable with the position of the Sun" (Fig 5.11)
 LSR_EDGE = (0.0, 10.5)  # kpc, "as viewed from the edge of the disk" (Fig 5.11, 5.14)
 DEFAULT_CENTRE_DEG = 67.5
 DEFAULT_WIDTH_DEG = 45.0
 TIME_ATOL = 1e-6  # Myr
-
-
-def _load(ds_or_path, who):
-    from ..io import read_dataset
-
-    if isinstance(ds_or_path, xr.Dataset):
-        return ds_or_path
-    if isinstance(ds_or_path, (str, Path)):
-        return read_dataset(ds_or_path)
-    raise InputError(f"{who}: expected a Dataset or a path, got {type(ds_or_path).__name__}")
 
 
 def check_catalogue(cat):
@@ -71,8 +61,8 @@ def check_catalogue(cat):
 def cloud_velocities(catalogue, snapshot):
     """Mass-weighted mean (vx, vy) in km/s of the member particles of each clump, in the order
     of the catalogue's `clump`; particles are paired by id (`particle`), in any order."""
-    cat = check_catalogue(_load(catalogue, "catalogue"))
-    snap = _load(snapshot, "snapshot")
+    cat = check_catalogue(as_dataset(catalogue, "catalogue"))
+    snap = as_dataset(snapshot, "snapshot")
     for v in ("vx", "vy", "mass"):
         if v not in snap:
             raise InputError(f"snapshot: not a disk snapshot (lacks {v})")

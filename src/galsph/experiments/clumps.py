@@ -47,7 +47,6 @@ Choices (the thesis leaves them open, or says them in passing)
   spiral every clump is interarm (False).
 """
 import math
-from pathlib import Path
 
 import numpy as np
 import xarray as xr
@@ -57,7 +56,7 @@ from ..analysis import clumps as finders
 from ..analysis import maps
 from ..analysis.pattern import snapshot_potential
 from ..errors import InputError
-from ..io import provenance, read_dataset
+from ..io import as_dataset, provenance
 
 METHODS = ("cf1", "cf2")
 DEFAULT_THRESHOLD = {"cf1": 100.0, "cf2": 1e-3}
@@ -67,14 +66,6 @@ ARM_AZIMUTHS = 360
 ARM_DEFINITION = ("spiral potential at the clump centre (z = 0, snapshot time) below its "
                   "azimuthal mean at that radius")
 TIME_ATOL = 1e-6  # Myr
-
-
-def _load(ds_or_path, who):
-    if isinstance(ds_or_path, xr.Dataset):
-        return ds_or_path
-    if isinstance(ds_or_path, (str, Path)):
-        return read_dataset(ds_or_path)
-    raise InputError(f"{who}: expected a Dataset or a path, got {type(ds_or_path).__name__}")
 
 
 def h2_time_index(h2, t_myr):
@@ -230,8 +221,8 @@ def cloud_catalogue(h2, snapshot, method, time_myr=None, extent=(-10.0, 10.0, -1
                          f"({THRESHOLD_UNITS[method]})")
     x0, y0, cell, nx, ny = grid_of(extent, cell_pc)
     cell_pc = float(cell_pc)
-    h2 = _load(h2, "h2")
-    snap = _load(snapshot, "snapshot")
+    h2 = as_dataset(h2, "h2")
+    snap = as_dataset(snapshot, "snapshot")
     fr = _frame(h2, snap, time_myr)
     grid_extent = (x0, x0 + nx * cell, y0, y0 + ny * cell)
     m_h2 = fr["mass"] * fr["f"]
