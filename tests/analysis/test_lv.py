@@ -276,3 +276,22 @@ def test_cli_bad_input_exit_2_nothing_written(tmp_path, capsys, change):
     err = capsys.readouterr().err
     assert err.startswith("galsph: error:") and err.count("\n") == 1
     assert not out_dir.exists() or not any(out_dir.iterdir())
+
+
+def test_a_catalogue_without_clouds_gives_an_empty_figure(tmp_path):
+    """A threshold no cell reaches leaves no clouds: no velocities, and the figure is still
+    drawn (with 0 clouds) rather than failing the workflow."""
+    from galsph.plots import lv as plots
+
+    cat, snap = synthetic()
+    empty = cat.isel(clump=slice(0, 0))
+    empty["member_clump"] = ("particle", np.zeros_like(cat.member_clump.values))
+    vx, vy = lv.cloud_velocities(empty, snap)
+    assert vx.size == 0 and vy.size == 0
+    c, s = tmp_path / "cat.nc", tmp_path / "snap.nc"
+    empty.to_netcdf(c, engine="netcdf4")
+    snap.to_netcdf(s, engine="netcdf4")
+    out = tmp_path / "fig5_12.png"
+    assert plots.main(["fig5_12", "--catalogue", str(c), "--snapshot", str(s),
+                       "--out", str(out)]) == 0
+    assert len(pd.read_csv(out.with_suffix(".csv"))) == 0

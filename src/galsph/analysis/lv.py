@@ -77,6 +77,8 @@ def cloud_velocities(catalogue, snapshot):
     cat_ids = np.asarray(cat["particle"].values)
     inside = member > 0
     member, cat_ids = member[inside], cat_ids[inside]
+    if clump_ids.size == 0 and member.size == 0:  # a catalogue with no clouds
+        return np.zeros(0), np.zeros(0)
 
     snap_ids = np.asarray(snap["particle"].values)
     order = np.argsort(snap_ids, kind="stable")
