@@ -3,39 +3,15 @@ plan every catalogue and cloud figure; changing one catalogue's time builds that
 reruns only what reads it. Dry runs only: nothing here needs the figure modules."""
 import os
 import re
-import subprocess
-import sys
-from pathlib import Path
 
 import pytest
 import yaml
 
-REPO = Path(__file__).resolve().parents[1]
-SNAKEMAKE = Path(sys.executable).parent / "snakemake"
+from snakemake_runs import REPO, planned, snakemake
+
 CLOUD_FIGURES = ["fig6_7", "fig6_8", "fig6_9", "fig6_10", "fig6_11", "fig6_12"]
 LV_FIGURES = ["fig5_11", "fig5_12", "fig5_13", "fig5_14", "fig6_13"]
 TABLES = ["results/tables/cloud_spectra.csv", "results/tables/clumps_summary.csv"]
-
-
-def snakemake(workdir, configfile, *args):
-    return subprocess.run([str(SNAKEMAKE), "-s", str(REPO / "Snakefile"), "-d", str(workdir),
-                           "--configfile", str(configfile), *args],
-                          capture_output=True, text=True, timeout=300)
-
-
-def planned(result):
-    """{rule: [outputs]} of the jobs a dry run plans."""
-    jobs, rule = {}, None
-    for line in result.stdout.splitlines():
-        m = re.match(r"^(?:local)?rule (\S+):$", line)
-        if m:
-            rule = m.group(1)
-            continue
-        m = re.match(r"^\s+output: (.+)$", line)
-        if m and rule:
-            jobs.setdefault(rule, []).extend(m.group(1).split(", "))
-            rule = None
-    return jobs
 
 
 def tm(t):

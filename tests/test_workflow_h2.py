@@ -2,10 +2,6 @@
 what reads it, nothing else), a model change reruns every point, and a workflow output equals
 the stage function called directly.  A synthetic disk run stands in for `galsph disk`."""
 import os
-import re
-import subprocess
-import sys
-from pathlib import Path
 
 import pytest
 import xarray as xr
@@ -15,19 +11,13 @@ from galsph.chem.synthetic import write_synthetic_run
 from galsph.experiments.h2 import post_process
 from galsph.io import read_dataset
 
-REPO = Path(__file__).resolve().parents[1]
-SNAKEMAKE = Path(sys.executable).parent / "snakemake"
+from snakemake_runs import REPO, planned, snakemake
+
 FIG = "results/figures/fig5_8.png"
 
 
 def point(F, G=1.0):
     return f"results/h2/syn/disk_mass_factor~{float(F)}_photodissociation_factor~{float(G)}.nc"
-
-
-def snakemake(workdir, configfile, *args):
-    return subprocess.run([str(SNAKEMAKE), "-s", str(REPO / "Snakefile"), "-d", str(workdir),
-                           *args, "--configfile", str(configfile)],
-                          capture_output=True, text=True, timeout=600)
 
 
 def write_config(path, masses=(0.1, 1, 10), dust=True):
@@ -48,21 +38,6 @@ def write_config(path, masses=(0.1, 1, 10), dust=True):
                     "fig5_10_times": [10, 20], "fig6_4_time": 20, "fig6_5_time": 20}}
     path.write_text(yaml.safe_dump(config))
     return path
-
-
-def planned(result):
-    """{rule: [outputs]} of the jobs a dry run plans."""
-    jobs, rule = {}, None
-    for line in result.stdout.splitlines():
-        m = re.match(r"^(?:local)?rule (\S+):$", line)
-        if m:
-            rule = m.group(1)
-            continue
-        m = re.match(r"^\s+output: (.+)$", line)
-        if m and rule:
-            jobs.setdefault(rule, []).extend(m.group(1).split(", "))
-            rule = None
-    return jobs
 
 
 @pytest.fixture(scope="module")

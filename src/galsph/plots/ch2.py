@@ -14,18 +14,10 @@ from ..analysis.shocks import analytic_profile, smoothed_profile
 from ..errors import InputError
 from ..experiments import chapter2 as ch2
 from ..ics.lattice import colliding_flow_lattice
+from .common import pyplot as _plt, save_png
 
 COLOURS = {"sph": "tab:blue", "xsph": "tab:orange", "asph": "tab:green", "axsph": "tab:red"}
 MARKERS = {"sph": "x", "xsph": "+", "asph": "o", "axsph": "s"}
-
-
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
 
 
 def _caption(fig, text):
@@ -495,13 +487,6 @@ FIGURES = {
 
 
 def save_figure(fig, path):
-    """Write a figure as PNG atomically with its caption in the metadata."""
-    from ..io import atomic_write, git_commit
-
-    plt = _plt()
+    """Write a figure as PNG atomically with its caption (`_caption`) in the metadata."""
     caption = getattr(fig, "galsph_caption", "")
-    with atomic_write(path) as tmp:
-        fig.savefig(tmp, format="png", dpi=130,
-                    metadata={"Title": caption.split(":")[0], "Description": caption,
-                              "Software": f"galsph {git_commit()}"})
-    plt.close(fig)
+    save_png(fig, path, caption.split(":")[0], caption)

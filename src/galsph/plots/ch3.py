@@ -31,7 +31,8 @@ from ..errors import InputError
 from ..experiments.chapter3 import (SOUND_SPEED, TABLE_3_1, THESIS_N, initial_particles,
                                     scene_spec, thesis_particles)
 from ..ics.fractals import THESIS_FRACTALS, fractal_dimension, fractal_particles
-from ..io import atomic_write, read_dataset
+from ..io import read_dataset
+from .common import pyplot as _plt, save_png as _save, write_csv as _write_csv
 
 FIT_MIN_H = 2.0
 FIT_MAX = 0.5
@@ -47,20 +48,6 @@ STYLES = {"uniform": ":", "clumps0.1": "-", "clumps0.2": "-.", "nested": "-",
 
 
 # --- helpers ------------------------------------------------------------------------------------
-
-def _save(fig, path, title, description):
-    import matplotlib.pyplot as plt
-
-    with atomic_write(path) as tmp:
-        fig.savefig(tmp, format="png", dpi=120,
-                    metadata={"Title": title, "Description": description, "Software": "galsph"})
-    plt.close(fig)
-
-
-def _write_csv(frame, path):
-    with atomic_write(path) as tmp:
-        frame.to_csv(tmp, index=False, float_format="%.6g")
-
 
 def _snapshot(run_dir, t):
     return read_dataset(Path(run_dir) / f"t{t:.3f}.nc")
@@ -161,7 +148,7 @@ def _column_panel(ax, ds, xr, yr, npix=200):
 
 
 def _column_figure(panels, title):
-    import matplotlib.pyplot as plt
+    plt = _plt()
 
     rows = max(p[0] for p in panels) + 1
     cols = max(p[1] for p in panels) + 1
@@ -235,7 +222,7 @@ def _dispersion_panel(ax, disp, scenes, title):
 
 
 def _dispersion_figure(disp, panels, name, caption):
-    import matplotlib.pyplot as plt
+    plt = _plt()
 
     fig, axes = plt.subplots(1, len(panels), figsize=(4.5 * len(panels), 3.8), squeeze=False)
     frames = []
@@ -305,7 +292,7 @@ def eq3_2_check(disp, fit_min_h=FIT_MIN_H):
 def fig3_9(dispersion, fit_min_h=FIT_MIN_H, **_):
     """Fig 3.9: sigma_x (solid) and sigma_y (dotted) of the 45 and 30 degree oblique shocks;
     the CSV also holds the check of eq 3.2."""
-    import matplotlib.pyplot as plt
+    plt = _plt()
 
     disp = load_dispersion(dispersion)
     frame = eq3_2_check(disp, fit_min_h)
@@ -327,7 +314,7 @@ def fig3_9(dispersion, fit_min_h=FIT_MIN_H, **_):
 def fig3_10(dispersion, **_):
     """Fig 3.10: the largest line-of-sight dispersion (over sizes) against viewing angle phi
     (anticlockwise from +x, 10 degree steps) for the 45 (solid) and 30 (dotted) degree shocks."""
-    import matplotlib.pyplot as plt
+    plt = _plt()
 
     disp = load_dispersion(dispersion)
     rows = []
@@ -372,7 +359,7 @@ def mass_loading_slopes(ml, fit_max=FIT_MAX, fit_min_cells=2.0):
 def fig3_11(dispersion, mass_loading, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX, **_):
     """Fig 3.11: simulated sigma(r) (solid) and the semi-analytic mass-loading estimate
     (dotted, seed 1, scaled by the inflow speed 50 c_s) for clumps r_cl = 0.1, 2.2D, 2.7D."""
-    import matplotlib.pyplot as plt
+    plt = _plt()
 
     disp = load_dispersion(dispersion)
     ml = _load_mass_loading(mass_loading)
@@ -417,7 +404,7 @@ def overlap_rise_range(b, r2=1.0):
 
 def fig3_12(**_):
     """Fig 3.12: the geometry of two colliding clumps (impact parameter b, columns Sigma_1,2)."""
-    import matplotlib.pyplot as plt
+    plt = _plt()
 
     b = 0.5
     fig, ax = plt.subplots(figsize=(5, 4))
@@ -446,7 +433,7 @@ def fig3_12(**_):
 def fig3_13(**_):
     """Fig 3.13: columns of each clump and the post-shock velocity (eq 3.3) along y at z = 0,
     b = 0.5."""
-    import matplotlib.pyplot as plt
+    plt = _plt()
 
     b = 0.5
     y = np.linspace(-1.6, 1.6, 641)
@@ -464,7 +451,7 @@ def fig3_13(**_):
 
 
 def _analytic_figure(curves, title, caption, thesis_slopes):
-    import matplotlib.pyplot as plt
+    plt = _plt()
 
     fig, ax = plt.subplots(figsize=(5, 3.8))
     styles = [":", "-", "-.", "--"]
@@ -650,7 +637,7 @@ def ch3_mass_loading(mass_loading, dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_
 def ch3_convergence(dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX, **_):
     """Slope against N (at each scene's measurement time) and against time (at each N) for
     every run with a dispersion table."""
-    import matplotlib.pyplot as plt
+    plt = _plt()
 
     disp = load_dispersion(dispersion)
     disp = disp[disp.component == "x"]

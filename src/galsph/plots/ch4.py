@@ -42,27 +42,12 @@ import pandas as pd
 
 from .. import units
 from ..errors import InputError
-from ..io import atomic_write
 from ..parallel import set_threads
 from ..potentials import GalacticPotential
+from .common import pyplot as _plt, save_png as _save, write_csv as _write_csv
 
 SPIRAL_FACTOR = 10.0  # Fig 4.1: "the spiral potential has been multiplied by a factor of 10"
 FIG4_2_SHOWN = 100_000  # Fig 4.2: "100,000 particles are shown here"
-
-
-def _save(fig, path, title, description):
-    import matplotlib.pyplot as plt
-
-    with atomic_write(path) as tmp:
-        fig.savefig(tmp, format="png", dpi=150,
-                    metadata={"Title": title, "Description": description,
-                              "Software": "galsph"})
-    plt.close(fig)
-
-
-def _write_csv(frame, path):
-    with atomic_write(path) as tmp:
-        frame.to_csv(tmp, index=False, float_format="%.6g")
 
 
 def fig4_1_data(potential=None, half_width=10.0, spacing=0.1, t=0.0):
@@ -240,15 +225,6 @@ def _plain_label(ds):
     if int(ds.attrs.get("two_phase", 0)):
         return "two-phase"
     return f"{float(ds.attrs.get('temperature_k', float('nan'))):g} K"
-
-
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
 
 
 def _runs_text(snaps):

@@ -35,7 +35,8 @@ import pandas as pd
 
 from .. import units
 from ..errors import InputError
-from ..io import atomic_write, read_dataset
+from ..io import read_dataset
+from .common import pyplot as _plt, save_png as _save, write_csv as _write_csv
 
 NUMBER_COLUMNS = ["figure", "quantity", "thesis", "thesis_n", "galsph", "galsph_n", "units",
                   "note"]
@@ -54,28 +55,6 @@ MAP_CELLS = 300
 
 
 # --- plumbing ---------------------------------------------------------------------------------
-
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
-def _save(fig, path, title, description):
-    plt = _plt()
-    with atomic_write(path) as tmp:
-        fig.savefig(tmp, format="png", dpi=130,
-                    metadata={"Title": title, "Description": description, "Software": "galsph"})
-    plt.close(fig)
-
-
-def _write_csv(frame, path):
-    with atomic_write(path) as tmp:
-        frame.to_csv(tmp, index=False, float_format="%.6g")
-
 
 def numbers_path(out):
     out = Path(out)
