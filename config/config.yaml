@@ -155,7 +155,8 @@ chapter4:
 # 100 Msun per cell (CF1) and 0.001 g cm^-2 (CF2). The section of Figs 6.7-6.8 is a 1.2 x 1.2 kpc
 # box centred on the arm at R = 7.5 kpc, azimuth -162 deg (x = -7.2, y = -2.3 kpc), where the H2
 # of both runs peaks at 100 Myr; Fig 6.9 is over the quarter x < 0, y < 0. The l-v catalogues:
-# CF1 at 10 Msun per cell on the 50 K and two-phase runs at 100 Myr.
+# CF1 at 10 Msun per cell on the 50 K and two-phase runs at 100 Myr. The resolution table
+# (results/tables/clumps_resolution.csv) sets the 50 K catalogues at 2.5e4, 5e4 and 1e5 side by side.
 clumps:
   threads: 2
   catalogues:
@@ -165,6 +166,7 @@ clumps:
     - {run: T50, time: 100, method: cf2}
     - {run: two-phase, time: 200, method: cf1}
     - {run: two-phase, time: 200, method: cf2}
+  resolution_runs: [conv-T50-n25000, conv-T50-n50000, T50]
   cell_pc: 5
   thresholds: {cf1: 100, cf2: 0.001}
   min_particles: 30

@@ -579,3 +579,6 @@ extras:
   - id: clumps_summary
     output: results/tables/clumps_summary.csv
     description: "Sections 5.4 and 6.2: the thesis's cloud numbers beside ours"
+  - id: clumps_resolution
+    output: results/tables/clumps_resolution.csv
+    description: "Section 6.2: the 50 K catalogues at several particle numbers, against particle mass and the thesis's 30-particle cut"

@@ -115,6 +115,7 @@ clumps:
     - {run: smoke-T50, time: 2, method: cf1}
     - {run: smoke-T50, time: 2, method: cf2}
     - {run: smoke-T50, time: 4, method: cf1}
+  resolution_runs: [smoke-T50]
   cell_pc: 50
   thresholds: {cf1: 1, cf2: 1.0e-6}
   min_particles: 2

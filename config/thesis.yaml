@@ -260,6 +260,7 @@ clumps:
     - {run: T50, time: 100, method: cf2}
     - {run: two-phase, time: 200, method: cf1}
     - {run: two-phase, time: 200, method: cf2}
+  resolution_runs: [conv-T50-n250000, conv-T50-n1000000, T50]
   cell_pc: 5
   thresholds: {cf1: 100, cf2: 0.001}
   min_particles: 30

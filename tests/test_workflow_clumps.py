@@ -1,6 +1,6 @@
 """The cloud rules (workflow/rules/clumps.smk): the dry runs of the default and thesis configs
 plan every catalogue and cloud figure; changing one catalogue's time builds that catalogue and
-reruns only what reads it. Dry runs only: nothing here needs the figure modules."""
+reruns only what reads it; the resolution table reads one run at several N. Dry runs only: nothing here needs the figure modules."""
 import os
 import re
 
@@ -23,6 +23,7 @@ def catalogues(config):
     items = [(x["run"], x["method"], float(x["time"])) for x in c["catalogues"]]
     items += [(c["two_phase_run"], "cf1", float(c["time"])), (c["single_run"], "cf1",
                                                                float(c["time"]))]
+    items += [(r, m, float(c["time"])) for r in c["resolution_runs"] for m in ("cf1", "cf2")]
     return [f"results/clumps/{r}/{m}_t{tm(t)}.nc" for r, m, t in dict.fromkeys(items)]
 
 
@@ -45,13 +46,15 @@ def test_dry_run_plans_catalogues_and_figures(tmp_path, name):
     assert result.returncode == 0, result.stderr[-3000:]
     jobs = planned(result)
     assert sorted(o for o in jobs["clumps"] if o.endswith(".nc")) == sorted(catalogues(config))
-    assert len(catalogues(config)) == 6  # two-phase, T50 at 100 Myr and two-phase at 200, cf1/2
+    # two-phase, T50 at 100 Myr and two-phase at 200, cf1/2, and the other resolution runs
+    assert len(catalogues(config)) == 6 + 2 * (len(config["clumps"]["resolution_runs"]) - 1)
     assert sorted(o for o in jobs["clumps_lv"] if o.endswith(".nc")) == sorted(
         lv_catalogues(config))
     for figure in CLOUD_FIGURES + LV_FIGURES:
         assert set(jobs[figure]) == {f"results/figures/{figure}{e}" for e in
                                      (".png", ".csv", "_numbers.csv")}, figure
     assert jobs["cloud_slopes"] == [TABLES[0]] and jobs["clumps_summary"] == [TABLES[1]]
+    assert jobs["clumps_resolution"] == ["results/tables/clumps_resolution.csv"]
     # the catalogue job reads the H2 of its run and passes the snapshot of its time
     shell = snakemake(tmp_path, configfile, "-n", "-p", "results/clumps/T50/cf2_t100.nc")
     assert shell.returncode == 0, shell.stderr[-3000:]

@@ -193,6 +193,34 @@ def test_clumps_summary(data, tmp_path):
     assert slopes["note"].str.contains("no --spectra").all()
 
 
+def test_clumps_resolution_orders_by_particle_number(data, tmp_path):
+    """One row per catalogue, sorted by N within a method; the counts split at the cut and
+    the resolved cut's mass is min_particles particle masses."""
+    base = tmp_path
+    paths = []
+    for n_disk, m_p in ((4000, 250.0), (1000, 1000.0)):
+        path = catalogue(base / f"n{n_disk}.nc", "T50")
+        with xr.open_dataset(path) as ds:
+            ds = ds.load()
+        ds.attrs.update(n_particles=n_disk, particle_mass_msun=m_p)
+        ds.to_netcdf(path)
+        paths.append(str(path))
+    out = tmp_path / "resolution.csv"
+    assert clouds.main(["clumps_resolution", "--catalogues", *paths, "--out", str(out)]) == 0
+    table = pd.read_csv(out)
+    assert list(table.columns) == clouds.RESOLUTION_COLUMNS
+    assert list(table["n_disk_particles"]) == [1000, 4000]
+    n_particles = np.linspace(5, 200, 40).astype(int)
+    row = table.iloc[0]
+    assert row["n_above_cut"] == (n_particles > 30).sum()
+    assert row["n_10_to_cut"] == ((n_particles >= 10) & (n_particles <= 30)).sum()
+    assert row["cut_msun"] == pytest.approx(30 * 1000.0)
+    assert row["thesis_cut_msun"] == pytest.approx(5000.0)
+    assert row["largest_h2_msun"] == pytest.approx(8.0 * math.pi * 150 ** 2 / 0.75)
+    mass = 8.0 * math.pi * np.geomspace(10, 150, 40) ** 2 / 0.75
+    assert row["above_cut_h2_msun"] == pytest.approx(mass[n_particles > 30].sum())
+
+
 @pytest.mark.parametrize("case", ["not_catalogue", "missing", "bad_extent", "wrong_time",
                                   "bad_suffix"])
 def test_bad_input_exits_2_and_writes_nothing(data, tmp_path, capsys, case):

@@ -8,6 +8,8 @@ results/figures/fig6_{10,12}.png                    python -m galsph.plots.cloud
 results/figures/fig5_{11..14}.png, fig6_13.png      python -m galsph.plots.lv
 results/tables/cloud_spectra.csv                    the mass-spectrum slopes of every catalogue
 results/tables/clumps_summary.csv                   the thesis's cloud numbers beside ours
+results/tables/clumps_resolution.csv                the catalogues of clumps.resolution_runs
+                                                    (one run at several N) against particle mass
 
 Each catalogue is its own target, named by run, method and time, so changing one catalogue in
 config clumps.catalogues builds that one and reruns only what reads it (the slopes and the
@@ -281,3 +283,22 @@ for _fig, _run in clump_lv_figures():
         shell:
             f"{_LV} {{params.figure}} --catalogue {{input.catalogue}}"
             " --snapshot {input.snapshot} --out {output.png} > {log} 2>&1"
+
+if CLUMP_RESOLUTION:
+
+    rule clumps_resolution:
+        input:
+            clump_resolution_paths(),
+        output:
+            "results/tables/clumps_resolution.csv",
+        log:
+            "logs/tables/clumps_resolution.log",
+        params:
+            min_particles=CLUMPS["min_particles"],
+        threads: 1
+        resources:
+            mem_mb=2000,
+            runtime=10,
+        shell:
+            f"{_CLOUDS} clumps_resolution --catalogues {{input}}"
+            " --min-particles {params.min_particles} --out {output} > {log} 2>&1"

@@ -484,6 +484,8 @@ def _clump_catalogues():
     items = [(c["run"], c["method"], float(c["time"])) for c in CLUMPS["catalogues"]]
     for run in (CLUMPS["two_phase_run"], CLUMPS["single_run"]):
         items.append((run, "cf1", float(CLUMPS["time"])))
+    items += [(run, method, float(CLUMPS["time"])) for run in CLUMPS["resolution_runs"]
+              for method in ("cf1", "cf2")]
     items = [item for item in dict.fromkeys(items) if clump_run_ok(item[0])]
     for run, _, t in items:
         clump_snapshot(run, t)  # the error now, not at the job
@@ -498,6 +500,15 @@ CLUMP_LV_TWO = CLUMPS_LV["two_phase_run"] if (CLUMPS_LV["two_phase_run"]
                                               and clump_run_ok(CLUMPS_LV["two_phase_run"])) else None
 for _run in CLUMP_LV_SINGLE + ([CLUMP_LV_TWO] if CLUMP_LV_TWO else []):
     clump_snapshot(_run, CLUMPS_LV["time"])
+
+
+CLUMP_RESOLUTION = [r for r in CLUMPS["resolution_runs"] if clump_run_ok(r)]
+
+
+def clump_resolution_paths():
+    """CF1 and CF2 at clumps.time of every run of clumps.resolution_runs (the table against N)."""
+    return [clump_path(run, method, CLUMPS["time"]) for run in CLUMP_RESOLUTION
+            for method in ("cf1", "cf2")]
 
 
 def clump_catalogue_paths():
@@ -554,4 +565,6 @@ def clump_targets():
     paths += [f"results/figures/{f}.png" for f, _ in clump_lv_figures()]
     if CLUMP_CATALOGUES:
         paths += ["results/tables/cloud_spectra.csv", "results/tables/clumps_summary.csv"]
+    if CLUMP_RESOLUTION:
+        paths.append("results/tables/clumps_resolution.csv")
     return list(dict.fromkeys(paths))

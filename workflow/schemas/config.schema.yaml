@@ -428,6 +428,13 @@ properties:
             run: {type: string, description: a run of disk.runs (with its H2 at the default point)}
             time: {type: number, minimum: 0, description: "snapshot time (Myr)"}
             method: {enum: [cf1, cf2], description: "grid finder CF1 (threshold) or CF2 (clumpfind)"}
+      resolution_runs:
+        description: >
+          runs of one setup at several particle numbers: CF1 and CF2 at `time` for each, and
+          results/tables/clumps_resolution.csv, the catalogue numbers against particle mass
+        type: array
+        items: {type: string}
+        default: []
       cell_pc: {type: number, exclusiveMinimum: 0, default: 5, description: "grid cell (pc), Section 6.2.2"}
       thresholds:
         description: the finder thresholds (Section 6.2.2, both ~4 Msun pc^-2 on 5 pc cells)

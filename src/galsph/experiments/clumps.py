@@ -312,6 +312,7 @@ def cloud_catalogue(h2, snapshot, method, time_myr=None, extent=(-10.0, 10.0, -1
              "grid_extent": np.array(grid_extent), "grid_shape": np.array([ny, nx]),
              "time_myr": fr["time"], "run": str(h2.attrs.get("run", "")),
              "n_particles": int(fr["ids"].size), "n_clumps": int(n),
+             "particle_mass_msun": float(np.median(fr["mass"])) if fr["ids"].size else 0.0,
              "connectivity": int(connectivity), "rule": rule if method == "cf2" else "",
              "disk_mass_factor": fr["factor"],
              "photodissociation_factor": float(h2["photodissociation_factor"])

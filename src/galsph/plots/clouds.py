@@ -12,6 +12,9 @@ fig6_11         Fig 6.11: the clumps (> 30 particles) over the whole two-phase d
                 interarm in different colours
 clumps_summary  results/tables/clumps_summary.csv: every cloud number the thesis quotes
                 (Sections 5.4, 6.2.1-6.2.3) beside ours, with the number of clumps behind each
+clumps_resolution  results/tables/clumps_resolution.csv: the catalogue numbers against the
+                particle mass (the same run at several N), beside the thesis's 167 Msun
+                particles (30 particles = 5000 Msun of hydrogen)
 
 Each figure is written with the CSV of what it plots (same name, .csv) and `<name>_numbers.csv`
 (figure, quantity, thesis, thesis_n, galsph, galsph_n, units, note). Positions are those of the
@@ -38,6 +41,11 @@ T_SPLIT = 1000.0  # K: the cold (100 K) phase below, the warm (10^4 K) above (as
 SIGMA_THRESHOLD = 4.0  # Msun pc^-2: the finders' threshold (Section 6.2.2), the dashed line
 MIN_PLOTTED = 10  # Fig 6.9 plots clumps of 10-30 and > 30 particles
 MASS_FRACTION = 0.75  # Fig 6.9: 3/4 of the mass within r_34
+THESIS_PARTICLE_MSUN = 5000.0 / 30.0  # "30 particles (... 5000 Msun)", Section 6.2.1
+RESOLUTION_COLUMNS = ["run", "method", "time_myr", "n_disk_particles", "particle_msun",
+                      "cut_msun", "thesis_particle_msun", "thesis_cut_msun", "n_clumps",
+                      "n_10_to_cut", "n_above_cut", "largest_h2_msun", "largest_n_particles",
+                      "total_h2_msun", "above_cut_h2_msun"]
 SUMMARY_COLUMNS = ["quantity", "thesis", "thesis_n", "galsph", "galsph_n", "run", "method",
                    "time_myr", "note"]
 
@@ -599,6 +607,39 @@ def clumps_summary(catalogues, out, spectra=None, lv=None, two_phase_run="two-ph
     return table
 
 
+def resolution_table(catalogues, out, min_particles=30):
+    """results/tables/clumps_resolution.csv: one row per catalogue (RESOLUTION_COLUMNS): the
+    disk's particle count and gas particle mass (Msun, the catalogue's `particle_mass_msun`:
+    the median snapshot mass, disk-mass factor included), the mass of the resolved cut (`min_particles` of ours
+    against the thesis's 30 of 167 Msun), the clump counts (all, 10 to the cut, above it), the
+    largest clump and the H2 in all clumps and in the resolved ones. Rows in order of method,
+    time and particle count, so the same run at several N reads as a convergence sequence."""
+    rows = []
+    for c in catalogues:
+        f = clump_frame(c)
+        m_p = float(c.attrs.get("particle_mass_msun", np.nan))
+        big = f.loc[f["mass_h2"].idxmax()] if not f.empty else None
+        above = f["n_particles"] > min_particles
+        rows.append({
+            "run": catalogue_run(c), "method": c.attrs.get("method"),
+            "time_myr": float(c.attrs.get("time_myr", np.nan)),
+            "n_disk_particles": int(c.attrs.get("n_particles", c.sizes.get("particle", 0))),
+            "particle_msun": m_p, "cut_msun": min_particles * m_p,
+            "thesis_particle_msun": THESIS_PARTICLE_MSUN,
+            "thesis_cut_msun": 30 * THESIS_PARTICLE_MSUN,
+            "n_clumps": len(f),
+            "n_10_to_cut": int(((f["n_particles"] >= MIN_PLOTTED) & ~above).sum()),
+            "n_above_cut": int(above.sum()),
+            "largest_h2_msun": float(big["mass_h2"]) if big is not None else np.nan,
+            "largest_n_particles": int(big["n_particles"]) if big is not None else 0,
+            "total_h2_msun": float(f["mass_h2"].sum()),
+            "above_cut_h2_msun": float(f.loc[above, "mass_h2"].sum())})
+    table = pd.DataFrame(rows, columns=RESOLUTION_COLUMNS)
+    table = table.sort_values(["method", "time_myr", "n_disk_particles"], kind="stable")
+    _write_csv(table.reset_index(drop=True), out)
+    return table
+
+
 # --- command line -------------------------------------------------------------------------------
 
 def main(argv=None):
@@ -633,12 +674,14 @@ def main(argv=None):
     p.add_argument("--late-time", type=float, default=200.0, metavar="MYR")
     p.add_argument("--section", type=float, nargs=4, default=[-7.8, -6.6, -2.9, -1.7])
     p.add_argument("--quarter", type=float, nargs=4, default=[-10.0, 0.0, -10.0, 0.0])
+    p = sub.add_parser("clumps_resolution")
+    p.add_argument("--catalogues", nargs="+", required=True, metavar="CAT.nc")
     for action in sub.choices.values():
         action.add_argument("--min-particles", type=int, default=30, metavar="N")
         action.add_argument("--out", required=True, metavar="PNG or CSV")
     args = parser.parse_args(argv)
     what = args.what
-    _checked_output(parser, args.out, ".csv" if what == "clumps_summary" else ".png")
+    _checked_output(parser, args.out, ".csv" if what.startswith("clumps_") else ".png")
     if args.min_particles < 1:
         parser.error(f"--min-particles {args.min_particles}: must be at least 1")
     try:
@@ -653,6 +696,9 @@ def main(argv=None):
         elif what == "fig6_11":
             fig6_11(load_catalogue(args.catalogue), load_frame(args.snapshot), args.out,
                     args.min_particles)
+        elif what == "clumps_resolution":
+            resolution_table([load_catalogue(p) for p in args.catalogues], args.out,
+                             args.min_particles)
         else:
             cats = [load_catalogue(p) for p in args.catalogues]
             spectra = read_spectra(args.spectra) if args.spectra else None
