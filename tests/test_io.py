@@ -1,10 +1,16 @@
 """Atomic, validated reading and writing."""
+import os
+import stat
+
 import numpy as np
+import pandas as pd
 import pytest
 import xarray as xr
 
+from galsph import __version__
 from galsph.errors import InputError
-from galsph.io import Checkpointer, read_checkpoint, read_dataset, write_dataset
+from galsph.io import (Checkpointer, read_checkpoint, read_csv, read_dataset, write_csv,
+                       write_dataset)
 
 
 def test_dataset_round_trip(tmp_path):
@@ -15,6 +21,23 @@ def test_dataset_round_trip(tmp_path):
     xr.testing.assert_identical(ds, back)
     assert back.rho.encoding["zlib"] and back.rho.encoding["shuffle"]
     assert list(tmp_path.joinpath("sub").iterdir()) == [path]  # no temporary left behind
+
+
+def test_outputs_get_the_umask_mode_not_mkstemps_0600(tmp_path):
+    old = os.umask(0o022)
+    os.umask(old)
+    path = write_dataset(xr.Dataset({"a": ("x", np.zeros(2))}), tmp_path / "a.nc")
+    assert stat.S_IMODE(path.stat().st_mode) == 0o666 & ~old
+
+
+def test_csv_opens_with_its_provenance_and_reads_back(tmp_path):
+    frame = pd.DataFrame({"run": ["T50", "T10"], "value": [1.5, 2.25]})
+    write_csv(frame, tmp_path / "t.csv")
+    lines = (tmp_path / "t.csv").read_text().splitlines()
+    assert lines[0].startswith(f"# galsph {__version__} commit ") and " created " in lines[0]
+    assert lines[1].startswith("# made by: ")
+    assert lines[2] == "run,value"
+    pd.testing.assert_frame_equal(read_csv(tmp_path / "t.csv"), frame)
 
 
 def test_failed_write_leaves_nothing(tmp_path):

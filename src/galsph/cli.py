@@ -24,7 +24,8 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"galsph: error: {message}\n")
 
 
-_KINDS = {".nc": "a netCDF file", ".csv": "a CSV table", ".png": "a PNG figure"}
+_KINDS = {".nc": "a netCDF file", ".csv": "a CSV table", ".png": "a PNG figure",
+          ".html": "an HTML page"}
 
 
 def _checked_output(parser, path, suffix=".nc", flag="--out"):
@@ -280,7 +281,7 @@ def _run_chapter2(args):
 
     from galsph.errors import InputError
     from galsph.experiments import chapter2
-    from galsph.io import atomic_write, read_dataset
+    from galsph.io import read_dataset, write_csv
 
     try:
         snapshots = [read_dataset(f) for f in args.snapshots]
@@ -306,8 +307,7 @@ def _run_chapter2(args):
         save_figure(fig, out)
     for name, frame in frames.items():
         path = out.with_name(out.stem + (f"_{name}" if name else "") + ".csv")
-        with atomic_write(path) as tmp:
-            frame.to_csv(tmp, index=False, float_format="%.6g")
+        write_csv(frame, path)
         log.info("wrote %s", path)
     if fig is not None:
         log.info("wrote %s", out)
@@ -629,7 +629,7 @@ def _run_dispersion(args):
 
     from galsph.errors import InputError
     from galsph.experiments.chapter3 import measure_dispersion
-    from galsph.io import atomic_write, read_dataset
+    from galsph.io import read_dataset, write_csv
 
     try:
         initial = read_dataset(initial_path)
@@ -647,8 +647,7 @@ def _run_dispersion(args):
                                    args.min_particles, args.selection, args.tolerance)
     except InputError as err:
         p.error(str(err))
-    with atomic_write(out) as tmp:
-        table.to_csv(tmp, index=False, float_format="%.6g")
+    write_csv(table, out)
     log.info("wrote %s (%d rows)", out, len(table))
     return 0
 
@@ -701,7 +700,7 @@ def _run_mass_loading(args):
 
     from galsph.errors import InputError
     from galsph.experiments.chapter3 import mass_loading_table
-    from galsph.io import atomic_write
+    from galsph.io import write_csv
 
     sizes = np.logspace(np.log10(args.size_min), np.log10(args.size_max), args.n_sizes)
     try:
@@ -709,8 +708,7 @@ def _run_mass_loading(args):
                                    args.cell, sizes, args.max_regions, args.min_particles)
     except InputError as err:
         p.error(str(err))
-    with atomic_write(out) as tmp:
-        table.to_csv(tmp, index=False, float_format="%.6g")
+    write_csv(table, out)
     log.info("wrote %s", out)
     return 0
 
@@ -1007,7 +1005,7 @@ def _run_clumps(args):
     from galsph.errors import InputError
     from galsph.experiments.clumps import catalogue_table, cloud_catalogue, h2_time_index
     from galsph.experiments.disk import snapshot_path
-    from galsph.io import atomic_write, read_dataset, write_dataset
+    from galsph.io import read_dataset, write_csv, write_dataset
 
     try:
         h2 = read_dataset(args.h2)
@@ -1039,8 +1037,7 @@ def _run_clumps(args):
         p.error(str(err))
     write_dataset(ds, out)
     csv = out.with_suffix(".csv")
-    with atomic_write(csv) as tmp:
-        catalogue_table(ds).to_csv(tmp, index=False, float_format="%.6g")
+    write_csv(catalogue_table(ds), csv)
     log.info("wrote %s (%d clumps) and %s", out, ds.sizes["clump"], csv)
     return 0
 

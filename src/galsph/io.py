@@ -19,6 +19,8 @@ from . import __version__
 from .errors import InputError
 
 NETCDF_ENCODING = {"zlib": True, "complevel": 4, "shuffle": True}
+_UMASK = os.umask(0)
+os.umask(_UMASK)
 
 
 def git_commit():
@@ -43,6 +45,46 @@ def provenance(config):
             "created": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")}
 
 
+def command_line():
+    """The command that is running, as a user would type it: `galsph clumps --h2 ...` or
+    `python -m galsph.plots.ch4 fig4_5 ...` (recorded in every CSV and PNG)."""
+    import shlex
+    import sys
+
+    prog = Path(sys.argv[0]) if sys.argv and sys.argv[0] else Path("python")
+    if prog.name == "__main__.py" or prog.suffix == ".py":
+        parts = prog.with_suffix("").parts
+        module = ".".join(parts[parts.index("galsph"):]) if "galsph" in parts else prog.stem
+        head = ["python", "-m", module.removesuffix(".__main__")]
+    else:
+        head = [prog.name]
+    return shlex.join(head + list(sys.argv[1:]))
+
+
+def csv_header():
+    """The comment lines that open every CSV galsph writes: version, commit, time and the
+    command (with every option) that made it."""
+    p = provenance({})
+    return (f"# galsph {p['galsph_version']} commit {p['git_commit']} created {p['created']}\n"
+            f"# made by: {command_line()}\n")
+
+
+def write_csv(frame, path):
+    """Write a table atomically as CSV, opened by the provenance comment lines of csv_header;
+    read it back with read_csv (or pandas.read_csv(path, comment="#"))."""
+    with atomic_write(path) as tmp:
+        with open(tmp, "w", newline="") as f:
+            f.write(csv_header())
+            frame.to_csv(f, index=False, float_format="%.6g")
+
+
+def read_csv(path, **options):
+    """A CSV written by write_csv (or any CSV): pandas.read_csv skipping `#` comment lines."""
+    import pandas as pd
+
+    return pd.read_csv(path, comment="#", **options)
+
+
 def _plain(value):
     """Config values as plain Python types for YAML."""
     if isinstance(value, dict):
@@ -62,6 +104,7 @@ def atomic_write(path):
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     os.close(fd)
     tmp = Path(tmp)
+    os.chmod(tmp, 0o666 & ~_UMASK)  # mkstemp makes it 0600; outputs get the usual mode
     try:
         yield tmp
         os.replace(tmp, path)

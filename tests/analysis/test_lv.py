@@ -1,11 +1,11 @@
 """Longitude-velocity view from an LSR (galsph.analysis.lv, galsph.plots.lv; thesis Section 5.4)."""
 import numpy as np
-import pandas as pd
 import pytest
 import xarray as xr
 
 from galsph.analysis import lv
 from galsph.errors import InputError
+from galsph.io import read_csv
 from galsph.potentials import GalacticPotential
 
 
@@ -218,10 +218,10 @@ def test_cli_writes_figure(tmp_path, product):
     assert plots.main([product, "--catalogue", str(c), "--snapshot", str(s),
                        "--out", str(out)]) == 0
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    table = pd.read_csv(out.with_suffix(".csv"))
+    table = read_csv(out.with_suffix(".csv"))
     assert list(table.columns) == ["clump", "l_deg", "v_lsr_kms", "distance_kpc",
                                    "mass_h2_msun", "x_kpc", "y_kpc"]
-    nums = pd.read_csv(out.with_name(f"{product}_numbers.csv"))
+    nums = read_csv(out.with_name(f"{product}_numbers.csv"))
     first = nums.iloc[0]
     if product == "fig5_11":
         assert len(table) == 3
@@ -244,7 +244,7 @@ def test_cli_with_survey_and_range(tmp_path):
     assert plots.main(["fig5_13", "--catalogue", str(c), "--snapshot", str(s), "--out",
                        str(out), "--survey", str(sv), "--survey-l", "GLON", "--survey-v",
                        "VLSR", "--l-range", "0", "180"]) == 0
-    nums = pd.read_csv(out.with_name("fig5_13_numbers.csv"))
+    nums = read_csv(out.with_name("fig5_13_numbers.csv"))
     row = nums[nums["quantity"].str.contains("Yang")].iloc[0]
     assert int(row["thesis"]) == 1331 and int(row["galsph"]) == 3
 
@@ -294,4 +294,4 @@ def test_a_catalogue_without_clouds_gives_an_empty_figure(tmp_path):
     out = tmp_path / "fig5_12.png"
     assert plots.main(["fig5_12", "--catalogue", str(c), "--snapshot", str(s),
                        "--out", str(out)]) == 0
-    assert len(pd.read_csv(out.with_suffix(".csv"))) == 0
+    assert len(read_csv(out.with_suffix(".csv"))) == 0

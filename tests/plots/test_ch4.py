@@ -1,10 +1,10 @@
 """Chapter 4 figures and table: what they plot, their CSV and metadata."""
 import numpy as np
-import pandas as pd
 import pytest
 from PIL import Image
 
 from galsph.experiments.settle import run_settle
+from galsph.io import read_csv
 from galsph.plots import ch4
 
 
@@ -14,7 +14,7 @@ def test_fig4_1_grid(tmp_path):
     np.testing.assert_allclose(data["phi_plotted"], data["phi_disk"] + 10 * data["phi_spiral"])
     centre = data.loc[(data["x"] == 0) & (data["y"] == 0), "phi_plotted"]
     assert float(centre.iloc[0]) == pytest.approx(data["phi_plotted"].min())
-    csv = pd.read_csv(tmp_path / "fig4_1.csv")
+    csv = read_csv(tmp_path / "fig4_1.csv")
     np.testing.assert_allclose(csv["phi_plotted"], data["phi_plotted"], rtol=1e-5)
     meta = Image.open(tmp_path / "fig4_1.png").text
     assert "Fig 4.1" in meta["Description"] and "0.5 kpc" in meta["Description"]
@@ -26,7 +26,7 @@ def test_fig4_2_shows_a_sample_of_the_settled_particles(tmp_path):
     assert len(data) == 200
     np.testing.assert_array_equal(data["particle"], np.arange(200))
     np.testing.assert_allclose(data["x"], settled["x"].values[:200])
-    assert len(pd.read_csv(tmp_path / "fig4_2.csv")) == 200
+    assert len(read_csv(tmp_path / "fig4_2.csv")) == 200
     meta = Image.open(tmp_path / "fig4_2.png").text
     assert "Fig 4.2" in meta["Description"] and "200 of 500" in meta["Description"]
 

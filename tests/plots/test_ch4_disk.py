@@ -10,7 +10,7 @@ import yaml
 from PIL import Image
 
 from galsph.analysis.pattern import arm_phase, to_pattern_frame
-from galsph.io import write_dataset
+from galsph.io import read_csv, write_dataset
 from galsph.plots import ch4, ch6
 from galsph.potentials import GalacticPotential
 
@@ -64,7 +64,7 @@ def test_ring_profile_figure_finds_the_synthetic_arm(tmp_path):
     out = tmp_path / "fig4_5.png"
     assert ch4.main(["fig4_5", "--snapshots", paths[0], paths[0], paths[0], "--out", str(out),
                      "--thesis-times", "100", "100", "100"]) == 0
-    frame = pd.read_csv(out.with_suffix(".csv"))
+    frame = read_csv(out.with_suffix(".csv"))
     assert len(frame) == 300 and set(frame["run"]) == {"T50"}
     assert frame["shock_offset_deg"].iloc[0] == pytest.approx(math.degrees(0.3), abs=3.6)
     assert frame["contrast"].iloc[0] == pytest.approx(30.0, rel=0.2)
@@ -76,7 +76,7 @@ def test_column_density_figure_writes_every_nonzero_cell(tmp_path):
     paths = write_run(tmp_path / "disk" / "T50", [50.0, 100.0, 150.0])
     out = tmp_path / "fig4_6.png"
     assert ch4.main(["fig4_6", "--snapshots", *paths, "--out", str(out)]) == 0
-    frame = pd.read_csv(out.with_suffix(".csv"))
+    frame = read_csv(out.with_suffix(".csv"))
     assert sorted(frame["panel"].unique()) == [0, 1, 2]
     assert frame["x_kpc"].between(-9, -4).all() and frame["y_kpc"].between(-5, 0).all()
     assert (frame["sigma_msun_pc2"] > 0).all()
@@ -89,7 +89,7 @@ def test_summary_and_comparison_tables(tmp_path):
     summary = tmp_path / "disk_summary.csv"
     assert ch4.main(["disk_summary", "--ring-snapshots", a[1], b[1], "--spur-snapshots", a[2],
                      b[2], "--run-threads", "2", "--out", str(summary)]) == 0
-    table = pd.read_csv(summary).set_index("run")
+    table = read_csv(summary).set_index("run")
     assert list(table.index) == ["T50", "T10000"]
     assert table.loc["T50", "n_particles"] == 6000
     assert table.loc["T50", "simulated_myr"] == 160.0
@@ -99,7 +99,7 @@ def test_summary_and_comparison_tables(tmp_path):
     out = tmp_path / "comparison.csv"
     assert ch4.main(["ch4_comparison", "--summary", str(summary), "--roles", "t50=T50",
                      "t10000=T10000", "--out", str(out)]) == 0
-    comp = pd.read_csv(out).set_index("quantity")
+    comp = read_csv(out).set_index("quantity")
     row = comp.loc["shock offset from the potential minimum at 7.5 kpc, N = 4, 50 K"]
     assert row["agrees"] == "yes" and row["galsph_n"] == 6000
     assert float(comp.loc["contrast ratio 50 K / 10^4 K", "galsph"]) == pytest.approx(1.0, rel=0.3)
@@ -111,7 +111,7 @@ def test_two_phase_table(tmp_path):
     out = tmp_path / "t.csv"
     assert ch6.main(["ch6_two_phase", "--two-phase", tp[0], "--single-phase", sp[0],
                      "--out", str(out)]) == 0
-    t = pd.read_csv(out).set_index("quantity")
+    t = read_csv(out).set_index("quantity")
     assert "cold minus warm shock offset" in t.index
     assert (t["n_particles"] == 6000).all()
 

@@ -3,13 +3,12 @@ disk: each writes its PNG (with the thesis figure in its metadata), its CSV and 
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 import pytest
 from PIL import Image
 
 from galsph.chem.synthetic import write_synthetic_run
 from galsph.experiments.h2 import post_process, run_parcel
-from galsph.io import write_dataset
+from galsph.io import read_csv, write_dataset
 from galsph.plots import ch5, ch6_h2
 
 N = 1500
@@ -42,7 +41,7 @@ def _check(out, figure, numbers=True):
     meta = Image.open(out).text
     assert figure in meta["Title"] and "galsph" == meta["Software"]
     if numbers:
-        table = pd.read_csv(ch5.numbers_path(out))
+        table = read_csv(ch5.numbers_path(out))
         assert list(table.columns) == ch5.NUMBER_COLUMNS and len(table) > 0
         return table
 
@@ -51,7 +50,7 @@ def test_fig5_1(data, tmp_path):
     ch5.fig5_1(data["parcels"], tmp_path / "fig5_1.png")
     table = _check(tmp_path / "fig5_1.png", "Fig 5.1")
     assert (table.galsph.iloc[:2] == "yes").all()  # the thesis's two trends, shock column
-    plotted = pd.read_csv(tmp_path / "fig5_1.csv")
+    plotted = read_csv(tmp_path / "fig5_1.csv")
     assert plotted.h2_over_np.max() <= 0.5
     np.testing.assert_allclose(plotted.h2_fraction, 2 * plotted.h2_over_np, rtol=1e-5)
 
@@ -61,16 +60,16 @@ def test_single_run_figures(data, tmp_path):
     frames = [ch5.snapshot_with_h2(p, h2) for p in data["single"]]
     ch5.fig5_2(frames[-1], tmp_path / "fig5_2.png")
     _check(tmp_path / "fig5_2.png", "Fig 5.2")
-    assert len(pd.read_csv(tmp_path / "fig5_2.csv")) == N // 10
+    assert len(read_csv(tmp_path / "fig5_2.csv")) == N // 10
     ch5.fig5_3(h2, frames[0], tmp_path / "fig5_3.png")
-    assert pd.read_csv(tmp_path / "fig5_3.csv").shape == (5, 7)
+    assert read_csv(tmp_path / "fig5_3.csv").shape == (5, 7)
     _check(tmp_path / "fig5_3.png", "Fig 5.3")
     ch5.fig5_4([("T50", h2)], tmp_path / "fig5_4.png")
     _check(tmp_path / "fig5_4.png", "Fig 5.4", numbers=False)
     ch5.fig5_5([("a", frames[-1]), ("b", frames[-2])], tmp_path / "fig5_5.png")
     _check(tmp_path / "fig5_5.png", "Fig 5.5", numbers=False)
     ch5.fig5_6(frames[-1], tmp_path / "fig5_6.png")
-    maps = pd.read_csv(tmp_path / "fig5_6.csv")
+    maps = read_csv(tmp_path / "fig5_6.csv")
     assert len(maps) == 4 and (maps.h2_max_g_cm2 <= maps.total_max_g_cm2).all()
     ch5.fig5_7(frames[-2:], tmp_path / "fig5_7.png")
     table = _check(tmp_path / "fig5_7.png", "Fig 5.7")
@@ -104,7 +103,7 @@ def test_two_phase_figures(data, tmp_path):
     _check(tmp_path / "fig6_5.png", "Fig 6.5")
     ch6_h2.fig6_6([("T50", ch5.load_h2(data["files"]["single"])), ("two-phase", h2)],
                   tmp_path / "fig6_6.png")
-    table = pd.read_csv(tmp_path / "fig6_6.csv")
+    table = read_csv(tmp_path / "fig6_6.csv")
     # the time above a fraction cannot grow with the fraction
     for _, sub in table.groupby("run"):
         assert np.all(np.diff(sub.sort_values("threshold").mean_time_myr) <= 1e-9) or \

@@ -4,13 +4,13 @@ written, too few clumps -> NaN with a note, bad input -> one line, exit 2, nothi
 import math
 
 import numpy as np
-import pandas as pd
 import pytest
 import xarray as xr
 from PIL import Image
 
 from galsph.analysis.mass_spectrum import sample_power_law
 from galsph.errors import InputError
+from galsph.io import read_csv
 from galsph.plots import ch5, cloud_spectra as cs
 
 M_LOW = 1e3
@@ -115,9 +115,9 @@ def test_too_few_and_no_clumps(cats):
 def _check_figure(out, figure):
     assert out.is_file() and out.with_suffix(".csv").is_file()
     assert figure in Image.open(out).text["Title"]
-    numbers = pd.read_csv(ch5.numbers_path(out))
+    numbers = read_csv(ch5.numbers_path(out))
     assert list(numbers.columns) == ch5.NUMBER_COLUMNS
-    return numbers, pd.read_csv(out.with_suffix(".csv"))
+    return numbers, read_csv(out.with_suffix(".csv"))
 
 
 def test_fig6_10(cats, tmp_path):
@@ -149,10 +149,10 @@ def test_cli_writes_products(cats, tmp_path):
     out = tmp_path / "cloud_spectra.csv"
     assert cs.main(["slopes", "--catalogues", str(cats["two"]), str(cats["few"]),
                     "--out", str(out)]) == 0
-    assert len(pd.read_csv(out)) == 6
+    assert len(read_csv(out)) == 6
     assert cs.main(["fig6_10", "--catalogues", str(cats["two"]), str(cats["single"]),
                     "--min-particles", "100", "--out", str(tmp_path / "f.png")]) == 0
-    plotted = pd.read_csv(tmp_path / "f.csv")
+    plotted = read_csv(tmp_path / "f.csv")
     n = xr.open_dataset(cats["two"])["n_particles"].values
     assert plotted[plotted.run == "two-phase"].n.sum() == int(np.sum(n > 100))
 

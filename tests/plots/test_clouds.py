@@ -10,6 +10,7 @@ import pytest
 import xarray as xr
 from PIL import Image
 
+from galsph.io import read_csv
 from galsph.plots import clouds
 
 N = 600
@@ -88,7 +89,7 @@ def data(tmp_path_factory):
 def _check(out, figure):
     out = Path(out)
     assert out.is_file() and out.with_suffix(".csv").is_file()
-    numbers = pd.read_csv(out.with_name(out.stem + "_numbers.csv"))
+    numbers = read_csv(out.with_name(out.stem + "_numbers.csv"))
     assert {"figure", "quantity", "thesis", "galsph", "galsph_n"} <= set(numbers.columns)
     assert f"Fig {figure}" in Image.open(out).info["Title"]
     return numbers
@@ -119,7 +120,7 @@ def test_fig6_9(data, tmp_path):
     assert clouds.main(["fig6_9", "--two-phase", str(data["two"]), "--single", str(data["one"]),
                         "--out", str(out)]) == 0
     numbers = _check(out, "6.9")
-    table = pd.read_csv(out.with_suffix(".csv"))
+    table = read_csv(out.with_suffix(".csv"))
     assert (table["n_particles"] >= 10).all()
     np.testing.assert_allclose(table["mass_plotted"], 0.75 * table["mass_h2"], rtol=1e-5)
     sig = numbers.set_index("quantity")["galsph"]
@@ -139,7 +140,7 @@ def test_section_figures(data, tmp_path, figure):
                         "-7.8", "-6.6", "-2.9", "-1.7", "--min-particles", "3",
                         "--out", str(out)]) == 0
     numbers = _check(out, figure.replace("fig", "").replace("_", "."))
-    table = pd.read_csv(out.with_suffix(".csv"))
+    table = read_csv(out.with_suffix(".csv"))
     assert set(table["label"]) == {1, 2, 3}  # the clumps centred in the section
     n = numbers.set_index("quantity")["galsph"]
     kind = "two-phase" if figure == "fig6_7" else "single-phase"
@@ -151,7 +152,7 @@ def test_fig6_11(data, tmp_path):
     assert clouds.main(["fig6_11", "--catalogue", str(data["two"]), "--snapshot",
                         str(data["snap_two"]), "--out", str(out)]) == 0
     numbers = _check(out, "6.11").set_index("quantity")
-    table = pd.read_csv(out.with_suffix(".csv"))
+    table = read_csv(out.with_suffix(".csv"))
     assert (table["n_particles"] > 30).all()
     arm = table["arm"].astype(str) == "True"
     assert float(numbers.loc["interarm : arm clouds", "galsph"]) == pytest.approx(
@@ -168,7 +169,7 @@ def test_clumps_summary(data, tmp_path):
     cats = [str(data[k]) for k in ("two", "one", "two_cf2", "two_200")]
     assert clouds.main(["clumps_summary", "--catalogues", *cats, "--spectra", str(spectra),
                         "--lv", str(data["one"]), "--out", str(out)]) == 0
-    table = pd.read_csv(out)
+    table = read_csv(out)
     assert list(table.columns) == clouds.SUMMARY_COLUMNS
     rows = table.set_index(["quantity", "run", "method", "time_myr"])
     assert rows.loc[("mass spectrum slope alpha (Fig 6.10)", "two-phase", "cf1", 100),
@@ -187,7 +188,7 @@ def test_clumps_summary(data, tmp_path):
     # without the spectra the slope rows are NaN with a note
     out2 = tmp_path / "summary2.csv"
     assert clouds.main(["clumps_summary", "--catalogues", *cats, "--out", str(out2)]) == 0
-    slopes = pd.read_csv(out2)
+    slopes = read_csv(out2)
     slopes = slopes[slopes["quantity"].str.startswith("mass spectrum slope")]
     assert len(slopes) == 7 and slopes["galsph"].isna().all()
     assert slopes["note"].str.contains("no --spectra").all()
@@ -207,7 +208,7 @@ def test_clumps_resolution_orders_by_particle_number(data, tmp_path):
         paths.append(str(path))
     out = tmp_path / "resolution.csv"
     assert clouds.main(["clumps_resolution", "--catalogues", *paths, "--out", str(out)]) == 0
-    table = pd.read_csv(out)
+    table = read_csv(out)
     assert list(table.columns) == clouds.RESOLUTION_COLUMNS
     assert list(table["n_disk_particles"]) == [1000, 4000]
     n_particles = np.linspace(5, 200, 40).astype(int)

@@ -19,6 +19,7 @@ import numpy as np
 import pandas as pd
 
 from ..errors import InputError
+from ..io import read_csv
 from .pattern import pattern_positions, snapshot_potential, snapshot_time
 from .rings import RING_RADIUS, arm_measures, ring_profile
 from .spacing import arm_spacing
@@ -65,7 +66,7 @@ def run_cost(run_log, t_myr):
     """Wall time (s) of a run up to t_myr from its run_log.csv (the row at that time, summed
     over restarts: a resumed run restarts its wall clock, so the per-Myr wall times are
     integrated)."""
-    log = pd.read_csv(run_log)
+    log = read_csv(run_log)
     if log.empty:
         return float("nan")
     log = log.drop_duplicates("time_myr", keep="last").sort_values("time_myr")
@@ -109,14 +110,14 @@ def summary_row(name, ring_ds, spur_ds, run_log=None, benchmark=None, threads=No
         "simulated_myr": None, "wall_s": None, "wall_s_to_t_ring": None, "cpu_s_to_t_ring": None,
     }
     if run_log is not None:
-        log = pd.read_csv(run_log)
+        log = read_csv(run_log)
         row["simulated_myr"] = float(log["time_myr"].max()) if len(log) else float("nan")
         row["wall_s"] = run_cost(run_log, row["simulated_myr"])
         row["wall_s_to_t_ring"] = run_cost(run_log, t_ring)
         cpu = None
         if benchmark is not None:
             try:
-                b = pd.read_csv(benchmark, sep="\t")
+                b = read_csv(benchmark, sep="\t")
                 cpu = float(b["cpu_time"].iloc[-1])
             except (OSError, KeyError, ValueError, IndexError, pd.errors.EmptyDataError):
                 cpu = None

@@ -31,7 +31,7 @@ from ..errors import InputError
 from ..experiments.chapter3 import (SOUND_SPEED, TABLE_3_1, THESIS_N, initial_particles,
                                     scene_spec, thesis_particles)
 from ..ics.fractals import THESIS_FRACTALS, fractal_dimension, fractal_particles
-from ..io import read_dataset
+from ..io import read_csv, read_dataset
 from .common import pyplot as _plt, save_png as _save, write_csv as _write_csv
 
 FIT_MIN_H = 2.0
@@ -66,7 +66,7 @@ def load_dispersion(paths):
     if not paths:
         return pd.DataFrame(columns=["scene", "seed", "n_particles", "time", "component",
                                      "size", "sigma", "h_shocked"])
-    return pd.concat([pd.read_csv(p) for p in paths], ignore_index=True)
+    return pd.concat([read_csv(p) for p in paths], ignore_index=True)
 
 
 def run_slope(curve, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX):
@@ -340,7 +340,7 @@ def fig3_10(dispersion, **_):
 
 
 def _load_mass_loading(ml_paths):
-    ml = pd.concat([pd.read_csv(p) for p in ml_paths], ignore_index=True)
+    ml = pd.concat([read_csv(p) for p in ml_paths], ignore_index=True)
     return ml
 
 

@@ -42,6 +42,7 @@ import pandas as pd
 
 from .. import units
 from ..errors import InputError
+from ..io import read_csv
 from ..parallel import set_threads
 from ..potentials import GalacticPotential
 from .common import pyplot as _plt, save_png as _save, write_csv as _write_csv
@@ -1459,7 +1460,7 @@ def main(argv=None):
             if path is None:
                 continue
             try:
-                frames[flag] = pd.read_csv(path)
+                frames[flag] = read_csv(path)
             except (OSError, pd.errors.ParserError, pd.errors.EmptyDataError) as err:
                 parser.error(f"{flag} {path}: {err}")
         table = thesis_comparison(frames["--summary"], roles, frames.get("--fig4-3"),

@@ -35,7 +35,7 @@ import pandas as pd
 
 from .. import units
 from ..errors import InputError
-from ..io import read_dataset
+from ..io import read_csv, read_dataset
 from .common import pyplot as _plt, save_png as _save, write_csv as _write_csv
 
 NUMBER_COLUMNS = ["figure", "quantity", "thesis", "thesis_n", "galsph", "galsph_n", "units",
@@ -838,7 +838,7 @@ def h2_summary(numbers_files, h2_runs, out):
     """results/tables/h2_summary.csv: the `_numbers.csv` files and the runs' fractions."""
     frames = [pd.DataFrame(run_numbers(h2_runs), columns=NUMBER_COLUMNS)]
     for path in numbers_files:
-        frames.append(pd.read_csv(path, dtype=str, keep_default_na=False))
+        frames.append(read_csv(path, dtype=str, keep_default_na=False))
     table = pd.concat(frames, ignore_index=True)
     _write_csv(table, out)
     return table

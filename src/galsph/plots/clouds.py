@@ -33,7 +33,7 @@ import numpy as np
 import pandas as pd
 
 from ..errors import InputError
-from ..io import read_dataset
+from ..io import read_csv, read_dataset
 from .ch5 import (_plt, _save, _write_csv, _write_numbers, draw_h2_map, load_h2,
                   snapshot_with_h2)
 
@@ -414,7 +414,7 @@ def read_spectra(path):
     if path is None:
         return None
     try:
-        t = pd.read_csv(path)
+        t = read_csv(path)
     except (OSError, ValueError, pd.errors.EmptyDataError) as err:
         raise InputError(f"--spectra {path}: {err}") from None
     out = pd.DataFrame(index=t.index)

@@ -1,7 +1,7 @@
 """What every figure module shares: a headless pyplot, the atomic PNG write with the figure's
 caption and provenance in its metadata, and the atomic write of the CSV a figure plots."""
 from .. import __version__
-from ..io import atomic_write, git_commit
+from ..io import atomic_write, command_line, git_commit, write_csv  # noqa: F401 (re-exported)
 
 
 def pyplot():
@@ -15,16 +15,11 @@ def pyplot():
 
 
 def save_png(fig, path, title, description, dpi=130):
-    """Write `fig` to `path` atomically, with its title, caption and the galsph version and
-    commit in the PNG metadata, and close it."""
+    """Write `fig` to `path` atomically, with its title, caption, the galsph version and commit
+    and the command (every option) that made it in the PNG metadata, and close it."""
     with atomic_write(path) as tmp:
         fig.savefig(tmp, format="png", dpi=dpi,
                     metadata={"Title": title, "Description": description, "Software": "galsph",
-                              "Source": f"galsph {__version__} {git_commit()}"})
+                              "Source": f"galsph {__version__} {git_commit()}",
+                              "Comment": f"made by: {command_line()}"})
     pyplot().close(fig)
-
-
-def write_csv(frame, path):
-    """Write the table a figure plots, atomically."""
-    with atomic_write(path) as tmp:
-        frame.to_csv(tmp, index=False, float_format="%.6g")
