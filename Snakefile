@@ -19,14 +19,16 @@ include: "workflow/rules/figures_ch4.smk"
 include: "workflow/rules/clumps.smk"
 
 
+ALL_TARGETS = list(dict.fromkeys(
+    shocktube_targets() + ch2_targets() + settle_targets() + disk_targets() + ch3_targets()
+    + h2_targets() + ch4_targets() + clump_targets()))
+
+
+include: "workflow/rules/report.smk"
+
+
 rule all:
     input:
-        shocktube_targets(),
-        ch2_targets(),
-        settle_targets(),
-        disk_targets(),
-        ch3_targets(),
-        h2_targets(),
-        ch4_targets(),
-        clump_targets(),
+        ALL_TARGETS,
+        "results/index.html",
     default_target: True
