@@ -1,3 +1,5 @@
+# The default configuration: the whole reproduction sized for 2 cores (see the README).
+profile: default
 # Default run, sized for 2 cores: every table and figure of thesis Chapter 2 (Sections
 # 2.3-2.5) and the studies past it, in about 15 minutes. Every key of a sweep but `name` lists
 # values; the sweep runs every combination. All keys: workflow/schemas/config.schema.yaml.
@@ -99,12 +101,13 @@ disk:
     - {name: conv-T50-n50000, ics: conv-T50-n50000, temperature: 50, t_end: 100, snapshot_every: 10}
     - {name: T50-tracks, ics: T50, temperature: 50, t_end: 120, snapshot_every: 2}
 # Thesis Chapter 3 (Table 3.1, Figs 3.1-3.16) at 1e4 particles per run (the thesis: 2e5, and
-# 2e6 / 3e6 for the fractals); the random distributions with two seeds; the slope against N
-# for two scenes at 5e3, 1e4 and 2e4. All keys: workflow/schemas/config.schema.yaml.
+# 2e6 / 3e6 for the fractals); one seed (config/thesis.yaml runs three: the scatter between
+# realisations); the slope against N for two scenes at 5e3, 1e4 and 2e4. All keys:
+# workflow/schemas/config.schema.yaml.
 chapter3:
   threads: 1
   n: 10000
-  seeds: [1, 2]
+  seeds: [1]
   convergence:
     scenes: [sp-clumps0.1, sp-fractal2.2]
     n: [5000, 10000, 20000]

@@ -1,3 +1,5 @@
+# The smoke configuration: every product from tiny runs, in minutes (CI runs it end to end).
+profile: smoke
 # CI smoke test: two tiny shock tubes (the plainest scheme and the one with every switch on),
 # and every Chapter 2 product at 4 particles per unit length from the fewest runs that feed it
 # (Figs 2.9, 2.11, the Mach 20 speed chart and the Mach scan reuse code the others test; the

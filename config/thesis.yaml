@@ -1,3 +1,5 @@
+# The thesis configuration: the thesis resolutions (see the README for the cost).
+profile: thesis
 # The shock tubes of thesis Chapter 2 at the thesis resolutions (8 particles per unit length for
 # Section 2.4, 11 for Section 2.5, 6-12 for Fig 2.7). Mach number = 2 v0 (v0 in units of the
 # sound speed). Every run also writes its history (max alpha, layers past x = 0 against time),

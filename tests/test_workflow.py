@@ -62,18 +62,13 @@ def run_of(attrs):
             int(attrs["resolution"]), float(attrs["t_end"]))
 
 
-def test_smoke_run_matches_direct_call(tmp_path):
-    """The runs of the `smoke` sweep equal the stage function called directly (the Chapter 2
-    sweeps of smoke.yaml are tested in test_workflow_chapter2.py)."""
+def test_smoke_run_matches_direct_call(smoke_workflow):
+    """The runs of the `smoke` sweep (in the shared smoke run of tests/conftest.py) equal the
+    stage function called directly (the Chapter 2 sweeps of smoke.yaml are tested in
+    test_workflow_chapter2.py)."""
     configfile = REPO / "config" / "smoke.yaml"
     runs = sweep_runs(configfile, "smoke")
-    floats = {"v0", "t_end"}
-    targets = ["results/shocktube/smoke/" + "_".join(
-        f"{k}~{float(v) if k in floats else v}" for k, v in run.items()) + ".nc" for run in runs]
-    result = snakemake(*targets, "--cores", "2", "--configfile", str(configfile),
-                       workdir=tmp_path)
-    assert result.returncode == 0, result.stderr
-    outputs = sorted((tmp_path / "results" / "shocktube").glob("*/*.nc"))
+    outputs = sorted((smoke_workflow / "results" / "shocktube" / "smoke").glob("*.nc"))
     assert len(outputs) == len(runs)
     threads = yaml.safe_load(configfile.read_text())["shocktube"]["threads"]
     stable = lambda attrs: {k: v for k, v in attrs.items() if k not in VOLATILE}  # noqa: E731
@@ -88,3 +83,19 @@ def test_smoke_run_matches_direct_call(tmp_path):
     finally:
         numba.set_num_threads(numba.config.NUMBA_NUM_THREADS)
     assert sorted(done) == sorted(map(run_of, runs))
+
+
+def test_every_rule_declares_threads_resources_log_and_benchmark():
+    """Every rule that runs a command (all but `all` and the manifest's named targets)."""
+    missing = []
+    for path in sorted((REPO / "workflow" / "rules").glob("*.smk")):
+        text = path.read_text()
+        starts = list(re.finditer(r"^\s*rule ?(\w*):", text, re.M))
+        for k, m in enumerate(starts):
+            body = text[m.end():starts[k + 1].start() if k + 1 < len(starts) else len(text)]
+            if "shell:" not in body:
+                continue
+            lacks = [d for d in ("threads:", "resources:", "log:", "benchmark:") if d not in body]
+            if lacks:
+                missing.append(f"{path.name}: rule {m.group(1)} lacks {', '.join(lacks)}")
+    assert not missing, "\n".join(missing)

@@ -1,20 +1,13 @@
-"""The Chapter 2 rules: every table and figure of config/smoke.yaml, checked against the stage
-functions called directly."""
-import subprocess
-import sys
-from pathlib import Path
-
+"""The Chapter 2 rules: every table and figure of config/smoke.yaml (from the shared smoke run),
+checked against the stage functions called directly."""
 import pandas as pd
-import pytest
 import xarray as xr
 from PIL import Image
 
 from galsph.experiments.chapter2 import penetration_table
 from galsph.experiments.shocktube import run_shocktube_history
-from galsph.io import read_dataset
+from galsph.io import read_csv, read_dataset
 
-REPO = Path(__file__).resolve().parents[1]
-SNAKEMAKE = Path(sys.executable).parent / "snakemake"
 TABLES = ["table2_1", "table2_2", "table2_3", "table2_4"]
 FIGURES = ["fig2_1", "fig2_2", "fig2_3", "fig2_4", "fig2_5", "fig2_6", "fig2_7", "fig2_8",
            "fig2_10", "ch2_speed_accuracy_mach2", "ch2_penetration_mach", "ch2_courant",
@@ -22,44 +15,31 @@ FIGURES = ["fig2_1", "fig2_2", "fig2_3", "fig2_4", "fig2_5", "fig2_6", "fig2_7",
 VOLATILE = {"created", "wall_time_s", "cpu_time_s"}
 
 
-@pytest.fixture(scope="module")
-def smoke(tmp_path_factory):
-    workdir = tmp_path_factory.mktemp("chapter2")
-    targets = ([f"results/tables/{t}.csv" for t in TABLES + ["penetration_calibration"]]
-               + [f"results/figures/{f}.png" for f in FIGURES])
-    result = subprocess.run([str(SNAKEMAKE), *targets, "-s", str(REPO / "Snakefile"), "-d",
-                             str(workdir), "--cores", "2", "--configfile",
-                             str(REPO / "config" / "smoke.yaml")],
-                            capture_output=True, text=True, timeout=900)
-    assert result.returncode == 0, result.stderr
-    return workdir
-
-
-def test_every_product_with_its_csvs(smoke):
+def test_every_product_with_its_csvs(smoke_workflow):
     for t in TABLES:
-        assert (smoke / f"results/tables/{t}.csv").is_file()
-        assert (smoke / f"results/tables/{t}_cells.csv").is_file()
+        assert (smoke_workflow / f"results/tables/{t}.csv").is_file()
+        assert (smoke_workflow / f"results/tables/{t}_cells.csv").is_file()
     for f in FIGURES:
         for suffix in (".png", ".csv", "_numbers.csv"):
-            assert (smoke / f"results/figures/{f}{suffix}").is_file(), f + suffix
-        caption = Image.open(smoke / f"results/figures/{f}.png").info["Description"]
+            assert (smoke_workflow / f"results/figures/{f}{suffix}").is_file(), f + suffix
+        caption = Image.open(smoke_workflow / f"results/figures/{f}.png").info["Description"]
         assert "thesis" in caption and ("resolution" in caption or "per unit length" in caption)
-    cal = pd.read_csv(smoke / "results/tables/penetration_calibration.csv")
+    cal = read_csv(smoke_workflow / "results/tables/penetration_calibration.csv")
     engine = cal[cal.source == "engine"].iloc[0]
     assert (engine.ours_t2, engine.ours_t4) == (8, 16)  # free streaming at resolution 4
 
 
-def test_table_equals_the_direct_call(smoke):
-    histories = sorted((smoke / "results/shocktube/table2.1/history").glob("*.nc"))
+def test_table_equals_the_direct_call(smoke_workflow):
+    histories = sorted((smoke_workflow / "results/shocktube/table2.1/history").glob("*.nc"))
     table, _ = penetration_table("table2.1", [read_dataset(p) for p in histories])
-    written = pd.read_csv(smoke / "results/tables/table2_1.csv")
+    written = read_csv(smoke_workflow / "results/tables/table2_1.csv")
     pd.testing.assert_frame_equal(written, table, check_dtype=False)
 
 
-def test_new_run_options_reach_the_stage_function(smoke):
+def test_new_run_options_reach_the_stage_function(smoke_workflow):
     """The calibration run (--alpha 0 --half-length auto --pressure-free) and its history equal
     run_shocktube_history called directly with the same options."""
-    snap_path, = (smoke / "results/shocktube/calibration").glob("*.nc")
+    snap_path, = (smoke_workflow / "results/shocktube/calibration").glob("*.nc")
     snap = read_dataset(snap_path)
     hist = read_dataset(snap_path.parent / "history" / snap_path.name)
     a = snap.attrs

@@ -1,36 +1,28 @@
-"""The settle, ics and Chapter 4 figure rules: a tiny run of config/smoke.yaml, checked against
-the stage functions called directly."""
-import subprocess
-import sys
-from pathlib import Path
-
+"""The settle, ics and Chapter 4 figure rules: the tiny run of config/smoke.yaml (the shared smoke
+run of tests/conftest.py), checked against the stage functions called directly."""
 import xarray as xr
 import yaml
 
 from galsph.experiments.disk_ics import make_disk_ics
 from galsph.experiments.settle import run_settle
 from galsph.io import read_dataset
+from snakemake_runs import REPO
 
-REPO = Path(__file__).resolve().parents[1]
-SNAKEMAKE = Path(sys.executable).parent / "snakemake"
 VOLATILE = {"created", "wall_time_s"}
 
 
-def test_smoke_settle_and_ics_match_direct_calls(tmp_path):
+def test_smoke_settle_and_ics_match_direct_calls(smoke_workflow):
+    work = smoke_workflow
     configfile = REPO / "config" / "smoke.yaml"
     config = yaml.safe_load(configfile.read_text())
     sets = config["ics"]["sets"]
     targets = [f"results/ics/{s['name']}.nc" for s in sets] + [
         "results/figures/fig4_1.png", "results/figures/fig4_2.png",
         "results/tables/potential.csv"]
-    result = subprocess.run([str(SNAKEMAKE), *targets, "-s", str(REPO / "Snakefile"), "-d",
-                             str(tmp_path), "--cores", "2", "--configfile", str(configfile)],
-                            capture_output=True, text=True, timeout=300)
-    assert result.returncode == 0, result.stderr
     for target in targets:
-        assert (tmp_path / target).is_file()
-    assert (tmp_path / "results/figures/fig4_1.csv").is_file()
-    assert (tmp_path / "results/figures/fig4_2.csv").is_file()
+        assert (work / target).is_file()
+    assert (work / "results/figures/fig4_1.csv").is_file()
+    assert (work / "results/figures/fig4_2.csv").is_file()
     stable = lambda attrs: {k: v for k, v in attrs.items() if k not in VOLATILE}  # noqa: E731
     settled = {}
     for s in sets:
@@ -38,11 +30,11 @@ def test_smoke_settle_and_ics_match_direct_calls(tmp_path):
         if n not in settled:
             settled[n] = run_settle(n, seed=1, t_settle=config["settle"]["t_settle"],
                                     potential={"n_arms": s.get("n_arms", 4)})
-            ran = read_dataset(tmp_path / f"results/settle/n{n}_arms4.nc")
+            ran = read_dataset(work / f"results/settle/n{n}_arms4.nc")
             xr.testing.assert_allclose(ran, settled[n])
             assert stable(ran.attrs) == stable(settled[n].attrs)
         options = {"two_phase": True} if s.get("two_phase") else {"temperature": s["temperature"]}
         direct = make_disk_ics(settled[n], seed=1, **options)
-        ran = read_dataset(tmp_path / f"results/ics/{s['name']}.nc")
+        ran = read_dataset(work / f"results/ics/{s['name']}.nc")
         xr.testing.assert_allclose(ran, direct)
         assert stable(ran.attrs) == stable(direct.attrs)

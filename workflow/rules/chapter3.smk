@@ -98,6 +98,8 @@ rule ch3_product:
         csv="results/figures/{product}.csv",
     log:
         "logs/figures/{product}.log",
+    benchmark:
+        "logs/figures/{product}.benchmark.tsv",
     wildcard_constraints:
         product=r"fig3_\d+|ch3_convergence",
     params:
@@ -123,6 +125,8 @@ rule ch3_table3_1:
         "results/tables/table3_1.csv",
     log:
         "logs/tables/table3_1.log",
+    benchmark:
+        "logs/tables/table3_1.benchmark.tsv",
     params:
         fit=CH3["dispersion"],
     threads: 1
@@ -142,6 +146,8 @@ rule ch3_cost:
         "results/tables/ch3_cost.csv",
     log:
         "logs/tables/ch3_cost.log",
+    benchmark:
+        "logs/tables/ch3_cost.benchmark.tsv",
     threads: 1
     resources:
         mem_mb=1000,
@@ -155,6 +161,8 @@ rule ch3_fractals:
         "results/tables/ch3_fractals.csv",
     log:
         "logs/tables/ch3_fractals.log",
+    benchmark:
+        "logs/tables/ch3_fractals.benchmark.tsv",
     params:
         seeds=CH3["mass_loading"]["n_seeds"],
     threads: 1
@@ -174,6 +182,8 @@ rule ch3_mass_loading_table:
         "results/tables/ch3_mass_loading.csv",
     log:
         "logs/tables/ch3_mass_loading.log",
+    benchmark:
+        "logs/tables/ch3_mass_loading.benchmark.tsv",
     params:
         fit=CH3["dispersion"],
     threads: 1

@@ -99,6 +99,8 @@ if "fig6_7" in _MADE:
             **clump_figure_outputs("fig6_7"),
         log:
             "logs/figures/fig6_7.log",
+        benchmark:
+            "logs/figures/fig6_7.benchmark.tsv",
         params:
             section=_EXT(CLUMPS["section"]),
             min_particles=CLUMPS["min_particles"],
@@ -122,6 +124,8 @@ if "fig6_8" in _MADE:
             **clump_figure_outputs("fig6_8"),
         log:
             "logs/figures/fig6_8.log",
+        benchmark:
+            "logs/figures/fig6_8.benchmark.tsv",
         params:
             section=_EXT(CLUMPS["section"]),
             min_particles=CLUMPS["min_particles"],
@@ -144,6 +148,8 @@ if "fig6_9" in _MADE:
             **clump_figure_outputs("fig6_9"),
         log:
             "logs/figures/fig6_9.log",
+        benchmark:
+            "logs/figures/fig6_9.benchmark.tsv",
         params:
             quarter=_EXT(CLUMPS["quarter"]),
             min_particles=CLUMPS["min_particles"],
@@ -166,6 +172,8 @@ if "fig6_11" in _MADE:
             **clump_figure_outputs("fig6_11"),
         log:
             "logs/figures/fig6_11.log",
+        benchmark:
+            "logs/figures/fig6_11.benchmark.tsv",
         params:
             min_particles=CLUMPS["min_particles"],
         threads: 1
@@ -185,6 +193,8 @@ if "fig6_10" in _MADE:
             **clump_figure_outputs("fig6_10"),
         log:
             "logs/figures/fig6_10.log",
+        benchmark:
+            "logs/figures/fig6_10.benchmark.tsv",
         params:
             min_particles=CLUMPS["min_particles"],
         threads: 1
@@ -204,6 +214,8 @@ if "fig6_12" in _MADE:
             **clump_figure_outputs("fig6_12"),
         log:
             "logs/figures/fig6_12.log",
+        benchmark:
+            "logs/figures/fig6_12.benchmark.tsv",
         params:
             min_particles=CLUMPS["min_particles"],
         threads: 1
@@ -223,6 +235,8 @@ if CLUMP_CATALOGUES:
             "results/tables/cloud_spectra.csv",
         log:
             "logs/tables/cloud_spectra.log",
+        benchmark:
+            "logs/tables/cloud_spectra.benchmark.tsv",
         params:
             min_particles=CLUMPS["min_particles"],
         threads: 1
@@ -242,6 +256,8 @@ if CLUMP_CATALOGUES:
             "results/tables/clumps_summary.csv",
         log:
             "logs/tables/clumps_summary.log",
+        benchmark:
+            "logs/tables/clumps_summary.benchmark.tsv",
         params:
             lv=lambda w, input: f"--lv {input.lv}" if input.lv else "",
             runs=" ".join(f"--{k.replace('_', '-')} {v}" for k, v in
@@ -274,6 +290,8 @@ for _fig, _run in clump_lv_figures():
             **clump_figure_outputs(_fig),
         log:
             f"logs/figures/{_fig}.log",
+        benchmark:
+            f"logs/figures/{_fig}.benchmark.tsv"
         params:
             figure=_fig,
         threads: 1
@@ -293,6 +311,8 @@ if CLUMP_RESOLUTION:
             "results/tables/clumps_resolution.csv",
         log:
             "logs/tables/clumps_resolution.log",
+        benchmark:
+            "logs/tables/clumps_resolution.benchmark.tsv",
         params:
             min_particles=CLUMPS["min_particles"],
         threads: 1

@@ -6,6 +6,7 @@ import sys
 from pathlib import Path
 
 import pandas as pd
+import yaml
 from snakemake.utils import Paramspace
 
 # Rules call the `galsph` command installed beside the Python running Snakemake, so an
@@ -568,3 +569,18 @@ def clump_targets():
     if CLUMP_RESOLUTION:
         paths.append("results/tables/clumps_resolution.csv")
     return list(dict.fromkeys(paths))
+
+
+# --- the manifest's named targets and the report (workflow/rules/report.smk) -------------------
+
+MANIFEST_PATH = Path(workflow.basedir) / "config" / "figures.yaml"
+MANIFEST = yaml.safe_load(MANIFEST_PATH.read_text())
+MANIFEST_OUTPUTS = {e["id"]: e["output"] for e in MANIFEST["figures"] + MANIFEST["extras"]
+                    if e.get("output")}
+
+
+def named_target_ids(targets, rule_names):
+    """The manifest ids whose output is among `targets` and that no rule already answers to
+    (a rule named fig4_1 that makes fig4_1.png is the target already)."""
+    planned = set(targets)
+    return [i for i, out in MANIFEST_OUTPUTS.items() if out in planned and i not in rule_names]

@@ -21,6 +21,8 @@ rule chapter2_table:
         cells="results/tables/{product}_cells.csv",
     log:
         "logs/chapter2/{product}.log",
+    benchmark:
+        "logs/chapter2/{product}.benchmark.tsv",
     wildcard_constraints:
         product=r"table2_\d+",
     params:
@@ -41,6 +43,8 @@ rule chapter2_calibration:
         "results/tables/{product}.csv",
     log:
         "logs/chapter2/{product}.log",
+    benchmark:
+        "logs/chapter2/{product}.benchmark.tsv",
     wildcard_constraints:
         product="penetration_calibration",
     params:

@@ -32,6 +32,8 @@ for _product, (_module, _spec, _extra, _options) in CH4_MADE.items():
             extra=[f"results/figures/{e}" for e in _extra],
         log:
             f"logs/figures/{_product}.log",
+        benchmark:
+            f"logs/figures/{_product}.benchmark.tsv"
         params:
             module=_module,
             product=_product,
@@ -53,6 +55,8 @@ rule ch4_fig4_10:
         csv="results/figures/fig4_10.csv",
     log:
         "logs/figures/fig4_10.log",
+    benchmark:
+        "logs/figures/fig4_10.benchmark.tsv",
     params:
         t_end=CH4["fig4_10_t_end"],
     threads: 1
@@ -72,6 +76,8 @@ rule ch4_disk_summary:
         "results/tables/disk_summary.csv",
     log:
         "logs/tables/disk_summary.log",
+    benchmark:
+        "logs/tables/disk_summary.benchmark.tsv",
     params:
         ring_time=CH4["ring_time"],
         spur_time=CH4["spur_time"],
@@ -96,6 +102,8 @@ rule ch6_two_phase:
         "results/tables/ch6_two_phase.csv",
     log:
         "logs/tables/ch6_two_phase.log",
+    benchmark:
+        "logs/tables/ch6_two_phase.benchmark.tsv",
     threads: 1
     resources:
         mem_mb=CH4["mem_mb"],
@@ -112,8 +120,10 @@ rule ch4_thesis_comparison:
         "results/tables/ch4_thesis_comparison.csv",
     log:
         "logs/tables/ch4_thesis_comparison.log",
+    benchmark:
+        "logs/tables/ch4_thesis_comparison.benchmark.tsv",
     params:
-        roles=" ".join(f"{k}={v}" for k, v in CH4_ROLES.items()),
+        roles=" ".join(f"{k}={v}" for k, v in sorted(CH4_ROLES.items())),
         optional=" ".join(f"--{k.replace('_', '-')} {v}"
                           for k, v in ch4_comparison_inputs().items() if k != "summary"),
     threads: 1
@@ -133,6 +143,8 @@ rule ch4_convergence:
         csv="results/figures/ch4_convergence.csv",
     log:
         "logs/figures/ch4_convergence.log",
+    benchmark:
+        "logs/figures/ch4_convergence.benchmark.tsv",
     params:
         ring_time=CH4["ring_time"],
         disk_threads=DISK["threads"],

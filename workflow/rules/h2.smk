@@ -67,10 +67,12 @@ rule h2_parcel:
         "results/h2/parcel/column~{column}_n_p~{n_p}_temperature~{temperature}.nc",
     log:
         "logs/h2/parcel/column~{column}_n_p~{n_p}_temperature~{temperature}.log",
+    benchmark:
+        "logs/h2/parcel/column~{column}_n_p~{n_p}_temperature~{temperature}.benchmark.tsv",
     wildcard_constraints:
         column="shock|fixed",
     params:
-        options=cli_options({k: v for k, v in H2["parcel"].items()}),
+        options=cli_options(dict(sorted(H2["parcel"].items()))),
         dust="--dust" if H2["model"].get("dust", True) else "--no-dust",
     threads: 1
     resources:
@@ -99,6 +101,8 @@ if H2["enabled"]:
             **h2_figure_outputs("fig5_1"),
         log:
             "logs/figures/fig5_1.log",
+        benchmark:
+            "logs/figures/fig5_1.benchmark.tsv",
         threads: 1
         resources:
             mem_mb=2000,
@@ -115,6 +119,8 @@ if H2["enabled"]:
             **h2_figure_outputs("fig5_2"),
         log:
             "logs/figures/fig5_2.log",
+        benchmark:
+            "logs/figures/fig5_2.benchmark.tsv",
         threads: 1
         resources:
             mem_mb=4000,
@@ -132,6 +138,8 @@ if H2["enabled"]:
             **h2_figure_outputs("fig5_3"),
         log:
             "logs/figures/fig5_3.log",
+        benchmark:
+            "logs/figures/fig5_3.benchmark.tsv",
         params:
             point=("--point " + " ".join(str(v) for v in H2_FIG["fig5_3_point"]))
             if H2_FIG.get("fig5_3_point") else "",
@@ -151,6 +159,8 @@ if H2["enabled"]:
             **h2_figure_outputs("fig5_4"),
         log:
             "logs/figures/fig5_4.log",
+        benchmark:
+            "logs/figures/fig5_4.benchmark.tsv",
         params:
             runs=h2_runs_arg(H2_FIG["fig5_4_runs"]),
         threads: 1
@@ -169,6 +179,8 @@ if H2["enabled"]:
             **h2_figure_outputs("fig5_5"),
         log:
             "logs/figures/fig5_5.log",
+        benchmark:
+            "logs/figures/fig5_5.benchmark.tsv",
         params:
             runs=h2_runs_arg(H2_FIG["fig5_5_runs"]),
         threads: 2
@@ -188,6 +200,8 @@ if H2["enabled"]:
             **h2_figure_outputs("fig5_6"),
         log:
             "logs/figures/fig5_6.log",
+        benchmark:
+            "logs/figures/fig5_6.benchmark.tsv",
         threads: 2
         resources:
             mem_mb=4000,
@@ -205,6 +219,8 @@ if H2["enabled"]:
             **h2_figure_outputs("fig5_7"),
         log:
             "logs/figures/fig5_7.log",
+        benchmark:
+            "logs/figures/fig5_7.benchmark.tsv",
         threads: 1
         resources:
             mem_mb=4000,
@@ -223,6 +239,8 @@ if H2["enabled"]:
                 **h2_figure_outputs("fig5_8"),
             log:
                 "logs/figures/fig5_8.log",
+            benchmark:
+                "logs/figures/fig5_8.benchmark.tsv",
             threads: 1
             resources:
                 mem_mb=4000,
@@ -238,6 +256,8 @@ if H2["enabled"]:
                 **h2_figure_outputs("fig5_9"),
             log:
                 "logs/figures/fig5_9.log",
+            benchmark:
+                "logs/figures/fig5_9.benchmark.tsv",
             threads: 1
             resources:
                 mem_mb=4000,
@@ -256,6 +276,8 @@ if H2["enabled"]:
                 **h2_figure_outputs("fig5_10"),
             log:
                 "logs/figures/fig5_10.log",
+            benchmark:
+                "logs/figures/fig5_10.benchmark.tsv",
             threads: 2
             resources:
                 mem_mb=4000,
@@ -273,6 +295,8 @@ if H2["enabled"]:
             **h2_figure_outputs("fig6_4"),
         log:
             "logs/figures/fig6_4.log",
+        benchmark:
+            "logs/figures/fig6_4.benchmark.tsv",
         threads: 2
         resources:
             mem_mb=4000,
@@ -290,6 +314,8 @@ if H2["enabled"]:
             **h2_figure_outputs("fig6_5"),
         log:
             "logs/figures/fig6_5.log",
+        benchmark:
+            "logs/figures/fig6_5.benchmark.tsv",
         threads: 1
         resources:
             mem_mb=4000,
@@ -306,6 +332,8 @@ if H2["enabled"]:
             **h2_figure_outputs("fig6_6"),
         log:
             "logs/figures/fig6_6.log",
+        benchmark:
+            "logs/figures/fig6_6.benchmark.tsv",
         params:
             runs=f"{_SINGLE}={h2_path(_SINGLE)} {_TWO}={h2_path(_TWO)}",
         threads: 1
@@ -321,6 +349,8 @@ if H2["enabled"]:
             **h2_figure_outputs("h2_integration"),
         log:
             "logs/figures/h2_integration.log",
+        benchmark:
+            "logs/figures/h2_integration.benchmark.tsv",
         threads: 1
         resources:
             mem_mb=2000,
@@ -336,6 +366,8 @@ if H2["enabled"]:
             **h2_figure_outputs("h2_variants"),
         log:
             "logs/figures/h2_variants.log",
+        benchmark:
+            "logs/figures/h2_variants.benchmark.tsv",
         params:
             runs=" ".join(f"{label}={path}" for label, path in h2_variant_items()),
             reference=f"{H2['variants']['runs'][0]}:default" if H2["variants"]["runs"] else "",
@@ -355,6 +387,8 @@ if H2["enabled"]:
             **h2_figure_outputs("h2_resolution"),
         log:
             "logs/figures/h2_resolution.log",
+        benchmark:
+            "logs/figures/h2_resolution.benchmark.tsv",
         params:
             runs=h2_runs_arg(H2["resolution_runs"]),
             t_max=H2["resolution_t_max"],
@@ -376,6 +410,8 @@ if H2["enabled"]:
             "results/tables/h2_summary.csv",
         log:
             "logs/tables/h2_summary.log",
+        benchmark:
+            "logs/tables/h2_summary.benchmark.tsv",
         params:
             runs=h2_runs_arg(H2["runs"]),
         threads: 1

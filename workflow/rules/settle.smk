@@ -66,6 +66,8 @@ rule fig4_1:
         csv="results/figures/fig4_1.csv",
     log:
         "logs/figures/fig4_1.log",
+    benchmark:
+        "logs/figures/fig4_1.benchmark.tsv",
     params:
         spacing=SETTLE["fig4_1_spacing"],
     threads: 1
@@ -85,6 +87,8 @@ rule fig4_2:
         csv="results/figures/fig4_2.csv",
     log:
         "logs/figures/fig4_2.log",
+    benchmark:
+        "logs/figures/fig4_2.benchmark.tsv",
     params:
         shown=SETTLE["fig4_2_shown"],
     threads: 1
@@ -101,6 +105,8 @@ rule potential_table:
         "results/tables/potential.csv",
     log:
         "logs/tables/potential.log",
+    benchmark:
+        "logs/tables/potential.benchmark.tsv",
     threads: 1
     resources:
         mem_mb=1000,

@@ -4,6 +4,10 @@ description: >
 type: object
 additionalProperties: false
 properties:
+  profile:
+    description: the name of this configuration (default, smoke, thesis), shown on the report page
+    type: string
+    default: custom
   shocktube:
     description: colliding-flow shock tubes (thesis Sections 2.3-2.5)
     type: object
