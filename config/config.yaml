@@ -1,8 +1,9 @@
-# The default configuration: the whole reproduction sized for 2 cores (see the README).
+# The default configuration: the whole reproduction sized for 2 cores, 399 jobs in about an
+# hour (see the README).
 profile: default
-# Default run, sized for 2 cores: every table and figure of thesis Chapter 2 (Sections
-# 2.3-2.5) and the studies past it, in about 15 minutes. Every key of a sweep but `name` lists
-# values; the sweep runs every combination. All keys: workflow/schemas/config.schema.yaml.
+# Shock tubes: every table and figure of thesis Chapter 2 (Sections 2.3-2.5) and the studies
+# past it, in about 19 minutes on 2 cores. Every key of a sweep but `name` lists values; the
+# sweep runs every combination. All keys: workflow/schemas/config.schema.yaml.
 # Lower resolutions than the thesis's (config/thesis.yaml has those): the penetration tables
 # and the alpha histories at 4 particles per unit length (thesis 8; the free-streaming count
 # is then 8 and 16 layers at 2/v0 and 4/v0, compare fractions), Figs 2.2-2.4, 2.8, 2.10, 2.11
