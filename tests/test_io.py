@@ -66,3 +66,13 @@ def test_checkpointer_keeps_the_last_two(tmp_path):
     assert len(paths) == 2 and paths[-1] == ck.latest()
     arrays, attrs = read_checkpoint(ck.latest())
     assert attrs["step"] == 3 and np.all(arrays["a"] == 3)
+
+
+def test_command_line_names_the_module_inside_a_checkout_called_galsph(monkeypatch):
+    from galsph.io import command_line
+
+    monkeypatch.setattr("sys.argv", ["/home/u/galsph/src/galsph/plots/ch4.py", "fig4_5",
+                                     "--out", "a b.png"])
+    assert command_line() == "python -m galsph.plots.ch4 fig4_5 --out 'a b.png'"
+    monkeypatch.setattr("sys.argv", ["/venv/bin/galsph", "disk", "--t-end", "100"])
+    assert command_line() == "galsph disk --t-end 100"

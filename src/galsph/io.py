@@ -6,7 +6,9 @@ folder and moved into place with `os.replace`.
 import contextlib
 import datetime
 import os
+import shlex
 import subprocess
+import sys
 import tempfile
 from pathlib import Path
 
@@ -48,13 +50,12 @@ def provenance(config):
 def command_line():
     """The command that is running, as a user would type it: `galsph clumps --h2 ...` or
     `python -m galsph.plots.ch4 fig4_5 ...` (recorded in every CSV and PNG)."""
-    import shlex
-    import sys
-
     prog = Path(sys.argv[0]) if sys.argv and sys.argv[0] else Path("python")
     if prog.name == "__main__.py" or prog.suffix == ".py":
         parts = prog.with_suffix("").parts
-        module = ".".join(parts[parts.index("galsph"):]) if "galsph" in parts else prog.stem
+        # the package's own folder is the last one named galsph (a checkout may be too)
+        top = len(parts) - 1 - parts[::-1].index("galsph") if "galsph" in parts else -1
+        module = ".".join(parts[top:])
         head = ["python", "-m", module.removesuffix(".__main__")]
     else:
         head = [prog.name]
