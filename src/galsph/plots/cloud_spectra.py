@@ -46,7 +46,8 @@ import pandas as pd
 from ..analysis.mass_spectrum import binned_least_squares_slope, fit_power_law, mass_spectrum
 from ..errors import InputError
 from ..io import read_dataset
-from .ch5 import _plt, _save, _write_csv, _write_numbers
+from .ch5 import _write_numbers
+from .common import pyplot as _plt, save_png as _save, write_csv as _write_csv
 
 MIN_PARTICLES = 30  # thesis: clumps of "> 30 particles"
 MIN_CLUMPS = 5  # fewer clumps than this in a fit: NaN slopes, with a note

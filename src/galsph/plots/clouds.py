@@ -34,8 +34,8 @@ import pandas as pd
 
 from ..errors import InputError
 from ..io import read_csv, read_dataset
-from .ch5 import (_plt, _save, _write_csv, _write_numbers, draw_h2_map, load_h2,
-                  snapshot_with_h2)
+from .ch5 import _write_numbers, draw_h2_map, load_h2, snapshot_with_h2
+from .common import pyplot as _plt, save_png as _save, write_csv as _write_csv
 
 T_SPLIT = 1000.0  # K: the cold (100 K) phase below, the warm (10^4 K) above (as plots.ch6)
 SIGMA_THRESHOLD = 4.0  # Msun pc^-2: the finders' threshold (Section 6.2.2), the dashed line

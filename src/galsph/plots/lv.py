@@ -31,7 +31,8 @@ import pandas as pd
 
 from ..analysis import lv
 from ..errors import InputError
-from .ch5 import _plt, _save, _write_csv, _write_numbers
+from .ch5 import _write_numbers
+from .common import pyplot as _plt, save_png as _save, write_csv as _write_csv
 
 THESIS_SAMPLE = 5044          # "The grid based method gave a total of 5044 objects"
 THESIS_N = "4e6"              # the 50 K run of Chapters 4-5 (Section 4.5)
