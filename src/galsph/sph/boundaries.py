@@ -91,7 +91,7 @@ def image_table(kind, lo, hi):
     return signs, offsets
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def images_near(qlo, qhi, radius, kind, lo, hi, ids):
     """Images needed by a query box within `radius` of a wall; fills `ids`, returns the count.
 
@@ -116,7 +116,7 @@ def images_near(qlo, qhi, radius, kind, lo, hi, ids):
     return n
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def wrap_periodic(x, kind, lo, hi):
     """Map positions back into [lo, hi) on periodic axes (in place); returns True if any moved."""
     moved = False

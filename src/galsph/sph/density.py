@@ -18,7 +18,8 @@ import numpy as np
 from numba import njit, prange
 
 from .kernel import dw_q, sigma, w_q
-from .neighbours import collect_grow, gather, gather_buffers
+from .neighbours import (BLOCK, CHUNKS, ROW_SCALARS, candidate_count, collect_grow, compact,
+                         fill_candidates, leaf_buffer)
 
 # h may grow by this factor over its predicted value without a new neighbour walk
 SLACK = 1.1
@@ -27,25 +28,46 @@ MAX_ITERATIONS = 60
 OK, NEED_WIDER, FAILED = 0, 1, 2
 
 
-@njit(cache=True, inline="always")
-def _prepare(i, n, cj, cm, cr2, x, v, signs, offsets, dvdx):
-    """For the gathered candidates: r (in place of r^2) and (v_j - v_i).(r_i - r_j)/r."""
+@njit(cache=True, error_model="numpy")
+def _gather_set(x, i, reach, self_pos, n, buf, r2, keep, sel):
+    """Buffer positions of the candidates closer than `reach` to particle i, in buffer order,
+    with r^2 from i to every candidate left in `r2`; the candidate at self_pos (particle i
+    itself) is left out, coincident particles are kept.  Returns the count."""
+    xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
+    r2max = reach * reach
+    for b in range(n):
+        d0 = xi0 - buf[0, b]
+        d1 = xi1 - buf[1, b]
+        d2 = xi2 - buf[2, b]
+        rr = d0 * d0 + d1 * d1 + d2 * d2
+        r2[b] = rr
+        keep[b] = rr < r2max
+    if self_pos >= 0:
+        keep[self_pos] = False
+    return compact(n, keep, sel)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _prepare(x, v, i, n, sel, buf, r2, fr, fm, fdvdx):
+    """For the selected candidates: r, m_j and (v_j - v_i).(r_i - r_j)/r."""
+    xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
+    vi0, vi1, vi2 = v[i, 0], v[i, 1], v[i, 2]
     for q in range(n):
-        j = cj[q]
-        m = cm[q]
+        b = sel[q]
         acc = 0.0
-        for a in range(3):
-            s_ = signs[m, a]
-            acc += (s_ * v[j, a] - v[i, a]) * (x[i, a] - (s_ * x[j, a] + offsets[m, a]))
-        r = math.sqrt(cr2[q])
-        cr2[q] = r
-        dvdx[q] = acc / r if r > 0.0 else 0.0
+        acc += (buf[4, b] - vi0) * (xi0 - buf[0, b])
+        acc += (buf[5, b] - vi1) * (xi1 - buf[1, b])
+        acc += (buf[6, b] - vi2) * (xi2 - buf[2, b])
+        r = math.sqrt(r2[b])
+        fr[q] = r
+        fm[q] = buf[ROW_SCALARS, b]
+        fdvdx[q] = acc / r if r > 0.0 else 0.0
 
 
-@njit(cache=True)
-def _solve_h(mi, h, rlim, n, fj, fr, fdvdx, m, ndim, hfact, tol):
+@njit(cache=True, error_model="numpy")
+def _solve_h(mi, h, rlim, n, fr, fm, fdvdx, ndim, hfact, tol):
     """Newton-bisection solution of rho(h) = m (hfact/h)^d over a filtered candidate list
-    (indices fj, separations fr, (v_j - v_i).(r_i - r_j)/r in fdvdx).
+    (separations fr, masses fm, (v_j - v_i).(r_i - r_j)/r in fdvdx).
 
     Converged when a Newton step changes h by less than `tol` h; the density is then
     m (hfact/h)^d at the new h, which equals the summation (eq 2.5) to O(tol^2).  Returns
@@ -70,7 +92,7 @@ def _solve_h(mi, h, rlim, n, fj, fr, fdvdx, m, ndim, hfact, tol):
             r = fr[k]
             if r < support:
                 q = r * hinv
-                mj = m[fj[k]]
+                mj = fm[k]
                 wq = w_q(q)
                 dwq = dw_q(q)
                 rho_s += mj * wnorm * wq
@@ -93,7 +115,7 @@ def _solve_h(mi, h, rlim, n, fj, fr, fdvdx, m, ndim, hfact, tol):
     return h, 0.0, 0.0, 0, FAILED
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def _store(i, h_i, rho_i, divv_i, nneigh_i, status_i, h, rho, divv, nneigh, status):
     h[i] = h_i
     status[i] = status_i
@@ -103,9 +125,15 @@ def _store(i, h_i, rho_i, divv_i, nneigh_i, status_i, h, rho, divv, nneigh, stat
         nneigh[i] = nneigh_i
 
 
-@njit(cache=True, parallel=True)
-def density_pass(leaves, active, slice_offsets, slices, depth, start, end, box_lo, box_hi, hmax,
-                 x, v, m, h, rho, divv, nneigh, status, signs, offsets, ndim, hfact, tol):
+@njit(cache=True, error_model="numpy")
+def _solve_buffers(size):
+    """Scratch for one particle's density sum: r, m_j and (v_j - v_i).r_ij/r per neighbour."""
+    return np.empty(size), np.empty(size), np.empty(size)
+
+
+@njit(cache=True, error_model="numpy", parallel=True)
+def density_pass(leaves, active, slice_offsets, slices, depth, start, end, box_lo, box_hi, x, v,
+                 m, h, rho, divv, nneigh, status, signs, offsets, ndim, hfact, tol):
     """Update h, rho, div v and neighbour counts of the active particles of the listed leaves.
 
     `h` holds the predicted smoothing lengths on entry (the Newton starting guesses); the
@@ -113,38 +141,52 @@ def density_pass(leaves, active, slice_offsets, slices, depth, start, end, box_l
     that get status NEED_WIDER and are finished by `density_wider`.
     """
     first_leaf = (1 << depth) - 1
-    for c in prange(leaves.shape[0]):
-        k = first_leaf + leaves[c]
-        s0 = slice_offsets[c]
-        s1 = slice_offsets[c + 1]
-        cj, cm, cr2 = gather_buffers(slices, s0, s1, start, end)
-        dvdx = np.empty(cr2.shape[0])
-        hleaf = 0.0
-        for i in range(start[k], end[k]):
-            hleaf = max(hleaf, h[i])
-        rwalk = 2.0 * SLACK * hleaf
-        for i in range(start[k], end[k]):
-            if not active[i]:
-                continue
-            h0 = h[i]
-            n = gather(i, slices, s0, s1, start, end, box_lo, box_hi, hmax, x, signs, offsets,
-                       h0, SLACK, False, cj, cm, cr2)
-            _prepare(i, n, cj, cm, cr2, x, v, signs, offsets, dvdx)
-            hi_, rho_i, dv, nn, st = _solve_h(m[i], h0, 2.0 * SLACK * h0, n, cj, cr2, dvdx, m,
-                                               ndim, hfact, tol)
-            if st == NEED_WIDER and 2.0 * SLACK * h0 < rwalk:
-                n = gather(i, slices, s0, s1, start, end, box_lo, box_hi, hmax, x, signs,
-                           offsets, h0, rwalk / (2.0 * h0), False, cj, cm, cr2)
-                _prepare(i, n, cj, cm, cr2, x, v, signs, offsets, dvdx)
-                hi_, rho_i, dv, nn, st = _solve_h(m[i], hi_, rwalk, n, cj, cr2, dvdx, m, ndim,
-                                                   hfact, tol)
-            _store(i, hi_, rho_i, dv, nn, st, h, rho, divv, nneigh, status)
+    nleaf = leaves.shape[0]
+    none = np.empty(0, dtype=np.int64)
+    for t in prange(CHUNKS):
+        buf, pj, pm, pbin, r2, keep, sel = leaf_buffer(ROW_SCALARS + 1, 256)
+        fr, fm, fdvdx = _solve_buffers(256)
+        for blk in range(t, (nleaf + BLOCK - 1) // BLOCK, CHUNKS):
+            for c in range(blk * BLOCK, min(blk * BLOCK + BLOCK, nleaf)):
+                k = first_leaf + leaves[c]
+                s0 = slice_offsets[c]
+                s1 = slice_offsets[c + 1]
+                tot = candidate_count(slices, s0, s1, start, end)
+                if tot > pj.shape[0]:
+                    buf, pj, pm, pbin, r2, keep, sel = leaf_buffer(ROW_SCALARS + 1, 2 * tot)
+                    fr, fm, fdvdx = _solve_buffers(2 * tot)
+                hleaf = 0.0
+                for i in range(start[k], end[k]):
+                    hleaf = max(hleaf, h[i])
+                nb, own = fill_candidates(slices, s0, s1, start, end, k, box_lo[k], box_hi[k],
+                                          hleaf, SLACK, x, h, v, (m,), none, signs, offsets,
+                                          buf, pj, pm, pbin)
+                rwalk = 2.0 * SLACK * hleaf
+                for i in range(start[k], end[k]):
+                    if not active[i]:
+                        continue
+                    h0 = h[i]
+                    reach = 2.0 * SLACK * h0
+                    self_pos = own + i - start[k]
+                    n = _gather_set(x, i, reach, self_pos, nb, buf, r2, keep, sel)
+                    _prepare(x, v, i, n, sel, buf, r2, fr, fm, fdvdx)
+                    hi_, rho_i, dv, nn, st = _solve_h(m[i], h0, reach, n, fr, fm, fdvdx, ndim,
+                                                       hfact, tol)
+                    if st == NEED_WIDER and reach < rwalk:
+                        # h outgrew its own slack: try again with all of the leaf's candidates
+                        wide = 2.0 * (rwalk / (2.0 * h0)) * h0
+                        n = _gather_set(x, i, wide, self_pos, nb, buf, r2, keep, sel)
+                        _prepare(x, v, i, n, sel, buf, r2, fr, fm, fdvdx)
+                        hi_, rho_i, dv, nn, st = _solve_h(m[i], hi_, rwalk, n, fr, fm, fdvdx,
+                                                           ndim, hfact, tol)
+                    _store(i, hi_, rho_i, dv, nn, st, h, rho, divv, nneigh, status)
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, error_model="numpy", parallel=True)
 def density_wider(idx, margin, x, v, m, h, rho, divv, nneigh, status, depth, start, end, box_lo,
                   box_hi, hmax, kind, lo, hi, signs, offsets, ndim, hfact, tol):
     """Finish the NEED_WIDER particles `idx` with their own, widening, neighbour walks."""
+    none = np.empty(0, dtype=np.int64)
     for c in prange(idx.shape[0]):
         i = idx[c]
         q = x[i]
@@ -153,19 +195,25 @@ def density_wider(idx, margin, x, v, m, h, rho, divv, nneigh, status, depth, sta
             reach = 2.0 * SLACK * h0
             out, nout = collect_grow(q, q, reach, False, reach + margin, depth, start, end,
                                      box_lo, box_hi, hmax, kind, lo, hi, signs, offsets, 64)
-            cj, cm, cr2 = gather_buffers(out, 0, nout, start, end)
-            dvdx = np.empty(cr2.shape[0])
-            n = gather(i, out, 0, nout, start, end, box_lo, box_hi, hmax, x, signs, offsets, h0,
-                       SLACK, False, cj, cm, cr2)
-            _prepare(i, n, cj, cm, cr2, x, v, signs, offsets, dvdx)
-            hi_, rho_i, dv, nn, st = _solve_h(m[i], h0, reach, n, cj, cr2, dvdx, m, ndim, hfact,
+            tot = candidate_count(out, 0, nout, start, end)
+            buf, pj, pm, pbin, r2, keep, sel = leaf_buffer(ROW_SCALARS + 1, tot)
+            fr, fm, fdvdx = _solve_buffers(tot)
+            nb, _ = fill_candidates(out, 0, nout, start, end, -1, q, q, h0, SLACK, x, h, v, (m,),
+                                    none, signs, offsets, buf, pj, pm, pbin)
+            self_pos = -1
+            for b in range(nb):
+                if pj[b] == i and pm[b] == 0:
+                    self_pos = b
+            n = _gather_set(x, i, reach, self_pos, nb, buf, r2, keep, sel)
+            _prepare(x, v, i, n, sel, buf, r2, fr, fm, fdvdx)
+            hi_, rho_i, dv, nn, st = _solve_h(m[i], h0, reach, n, fr, fm, fdvdx, ndim, hfact,
                                                tol)
             _store(i, hi_, rho_i, dv, nn, st, h, rho, divv, nneigh, status)
             if st != NEED_WIDER:
                 break
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, error_model="numpy", parallel=True)
 def density_from_h(idx, m, h, rho, ndim, hfact):
     """rho = m (hfact/h)^d (eq 2.7) for particles whose h was predicted, not re-solved."""
     for c in prange(idx.shape[0]):

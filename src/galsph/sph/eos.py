@@ -14,7 +14,7 @@ import math
 from numba import njit, prange
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, error_model="numpy", parallel=True)
 def eos_pass(rho, u, cs, divv, adiabatic, gamma, pressure_switch, p_ext, c, p_over_rho2):
     """Sound speed and (P - P_ext)/rho^2 of every particle."""
     for i in prange(rho.shape[0]):

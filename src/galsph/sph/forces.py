@@ -17,11 +17,12 @@ import math
 from numba import njit, prange
 
 from .kernel import dw_q, w_q
-from .neighbours import gather, gather_buffers
+from .neighbours import (BLOCK, CHUNKS, ROW_SCALARS, candidate_count, compact, fill_candidates,
+                         leaf_buffer)
 from .viscosity import pair_viscosity
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def pair_terms(d0, d1, d2, r2, dv0, dv1, dv2, hi, hinv_i, gn_i, wn_i, ci, rhoi, pri, alphai,
                hj, hinv_j, gn_j, wn_j, cj, rhoj, prj, alphaj, mj, beta_fixed, xsph):
     """What neighbour j contributes to particle i; d = r_i - r_j, dv = v_i - v_j.
@@ -46,89 +47,115 @@ def pair_terms(d0, d1, d2, r2, dv0, dv1, dv2, hi, hinv_i, gn_i, wn_i, ci, rhoi, 
     return g * (pri + prj + visc), g * (pri + 0.5 * visc) * vdotr, wbar, mu
 
 
-@njit(cache=True, parallel=True)
-def force_pass(leaves, active, slice_offsets, slices, depth, start, end, box_lo, box_hi, hmax, x,
-               v, m, h, hinv, wnorm, gnorm, rho, c, p_over_rho2, alpha, beta_fixed, bins, signs,
+@njit(cache=True, error_model="numpy")
+def _force_set(xi0, xi1, xi2, h_i, n, buf, r2, keep, sel):
+    """Buffer positions of the candidates j with 0 < r_ij < 2 max(h_i, h_j), in buffer order,
+    with r^2 in `r2`; returns the count."""
+    for b in range(n):
+        d0 = xi0 - buf[0, b]
+        d1 = xi1 - buf[1, b]
+        d2 = xi2 - buf[2, b]
+        rr = d0 * d0 + d1 * d1 + d2 * d2
+        hm = max(h_i, buf[3, b])
+        r2[b] = rr
+        keep[b] = (rr < 4.0 * hm * hm) & (rr != 0.0)
+    return compact(n, keep, sel)
+
+
+@njit(cache=True, error_model="numpy", parallel=True)
+def force_pass(leaves, active, slice_offsets, slices, depth, start, end, box_lo, box_hi, x, v, m,
+               h, hinv, wnorm, gnorm, rho, c, p_over_rho2, alpha, beta_fixed, bins, signs,
                offsets, epsilon, acc, dudt, xsph, mu_max, neighbour_bin):
     """Accelerations, du/dt and XSPH corrections (epsilon * sum) of the active particles.
 
-    Also returns, per particle, the largest approaching |mu_ij| (for the Courant condition) and
-    the deepest timestep bin among its neighbours (for the timestep limiter).
-    `beta_fixed` < 0 means beta_ij = 2 alpha_ij.  hinv, wnorm, gnorm are 1/h, sigma/h^d and
-    sigma/h^(d+1) per particle (`kernel.kernel_norms`).
+    The candidate leaves must be complete to 2 max(h_i, h_j).  Also returns, per particle, the
+    largest approaching |mu_ij| (for the Courant condition) and the deepest timestep bin among
+    its neighbours (for the timestep limiter).  `beta_fixed` < 0 means beta_ij = 2 alpha_ij.
+    hinv, wnorm, gnorm are 1/h, sigma/h^d and sigma/h^(d+1) per particle
+    (`kernel.kernel_norms`).
     """
     first_leaf = (1 << depth) - 1
-    for c_ in prange(leaves.shape[0]):
-        k = first_leaf + leaves[c_]
-        s0 = slice_offsets[c_]
-        s1 = slice_offsets[c_ + 1]
-        cj, cm, cr2 = gather_buffers(slices, s0, s1, start, end)
-        for i in range(start[k], end[k]):
-            if not active[i]:
-                continue
-            xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
-            vi0, vi1, vi2 = v[i, 0], v[i, 1], v[i, 2]
-            hi_ = h[i]
-            hinv_i = hinv[i]
-            gn_i = gnorm[i]
-            wn_i = wnorm[i]
-            ci = c[i]
-            rhoi = rho[i]
-            pri = p_over_rho2[i]
-            ali = alpha[i]
-            a0 = 0.0
-            a1 = 0.0
-            a2 = 0.0
-            du = 0.0
-            xs0 = 0.0
-            xs1 = 0.0
-            xs2 = 0.0
-            mumax = 0.0
-            nbb = bins[i]
-            n = gather(i, slices, s0, s1, start, end, box_lo, box_hi, hmax, x, signs, offsets,
-                       hi_, 1.0, True, cj, cm, cr2)
-            for q in range(n):
-                j = cj[q]
-                mimg = cm[q]
-                r2 = cr2[q]
-                hj = h[j]
-                hm = max(hi_, hj)
-                if r2 >= 4.0 * hm * hm or r2 == 0.0:
-                    continue
-                if mimg == 0:
-                    d0 = xi0 - x[j, 0]
-                    d1 = xi1 - x[j, 1]
-                    d2 = xi2 - x[j, 2]
-                    dv0 = vi0 - v[j, 0]
-                    dv1 = vi1 - v[j, 1]
-                    dv2 = vi2 - v[j, 2]
-                else:
-                    sg0, sg1, sg2 = signs[mimg, 0], signs[mimg, 1], signs[mimg, 2]
-                    d0 = xi0 - (sg0 * x[j, 0] + offsets[mimg, 0])
-                    d1 = xi1 - (sg1 * x[j, 1] + offsets[mimg, 1])
-                    d2 = xi2 - (sg2 * x[j, 2] + offsets[mimg, 2])
-                    dv0 = vi0 - sg0 * v[j, 0]
-                    dv1 = vi1 - sg1 * v[j, 1]
-                    dv2 = vi2 - sg2 * v[j, 2]
-                f, heat, wbar, mu = pair_terms(
-                    d0, d1, d2, r2, dv0, dv1, dv2, hi_, hinv_i, gn_i, wn_i, ci, rhoi, pri, ali,
-                    hj, hinv[j], gnorm[j], wnorm[j], c[j], rho[j], p_over_rho2[j], alpha[j],
-                    m[j], beta_fixed, epsilon > 0.0)
-                a0 -= f * d0
-                a1 -= f * d1
-                a2 -= f * d2
-                du += heat
-                xs0 -= wbar * dv0
-                xs1 -= wbar * dv1
-                xs2 -= wbar * dv2
-                mumax = max(mumax, -mu)
-                nbb = max(nbb, bins[j])
-            acc[i, 0] = a0
-            acc[i, 1] = a1
-            acc[i, 2] = a2
-            dudt[i] = du
-            xsph[i, 0] = epsilon * xs0
-            xsph[i, 1] = epsilon * xs1
-            xsph[i, 2] = epsilon * xs2
-            mu_max[i] = mumax
-            neighbour_bin[i] = nbb
+    nleaf = leaves.shape[0]
+    scalars = (hinv, gnorm, wnorm, c, rho, p_over_rho2, alpha, m)
+    rows = ROW_SCALARS + len(scalars)
+    for t in prange(CHUNKS):
+        buf, pj, pm, pbin, r2, keep, sel = leaf_buffer(rows, 256)
+        for blk in range(t, (nleaf + BLOCK - 1) // BLOCK, CHUNKS):
+            for c_ in range(blk * BLOCK, min(blk * BLOCK + BLOCK, nleaf)):
+                k = first_leaf + leaves[c_]
+                s0 = slice_offsets[c_]
+                s1 = slice_offsets[c_ + 1]
+                tot = candidate_count(slices, s0, s1, start, end)
+                if tot > pj.shape[0]:
+                    buf, pj, pm, pbin, r2, keep, sel = leaf_buffer(rows, 2 * tot)
+                hleaf = 0.0
+                for i in range(start[k], end[k]):
+                    hleaf = max(hleaf, h[i])
+                nb, _ = fill_candidates(slices, s0, s1, start, end, k, box_lo[k], box_hi[k],
+                                        hleaf, 1.0, x, h, v, scalars, bins, signs, offsets, buf,
+                                        pj, pm, pbin)
+                for i in range(start[k], end[k]):
+                    if active[i]:
+                        _particle_forces(i, nb, buf, pbin, r2, keep, sel, x, v, h, hinv, wnorm,
+                                         gnorm, rho, c, p_over_rho2, alpha, beta_fixed, bins,
+                                         epsilon, acc, dudt, xsph, mu_max, neighbour_bin)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _particle_forces(i, nb, buf, pbin, r2, keep, sel, x, v, h, hinv, wnorm, gnorm, rho, c,
+                     p_over_rho2, alpha, beta_fixed, bins, epsilon, acc, dudt, xsph, mu_max,
+                     neighbour_bin):
+    """The sums of eqs 2.6 and 2.13 and the energy equation for particle i over the buffered
+    candidates (rows: ROW_* of `neighbours`, then hinv, gnorm, wnorm, c, rho, P/rho^2, alpha,
+    m)."""
+    xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
+    vi0, vi1, vi2 = v[i, 0], v[i, 1], v[i, 2]
+    hi_ = h[i]
+    n = _force_set(xi0, xi1, xi2, hi_, nb, buf, r2, keep, sel)
+    hinv_i = hinv[i]
+    gn_i = gnorm[i]
+    wn_i = wnorm[i]
+    ci = c[i]
+    rhoi = rho[i]
+    pri = p_over_rho2[i]
+    ali = alpha[i]
+    xs_on = epsilon > 0.0
+    a0 = 0.0
+    a1 = 0.0
+    a2 = 0.0
+    du = 0.0
+    xs0 = 0.0
+    xs1 = 0.0
+    xs2 = 0.0
+    mumax = 0.0
+    nbb = bins[i]
+    for q in range(n):
+        b = sel[q]
+        d0 = xi0 - buf[0, b]
+        d1 = xi1 - buf[1, b]
+        d2 = xi2 - buf[2, b]
+        dv0 = vi0 - buf[4, b]
+        dv1 = vi1 - buf[5, b]
+        dv2 = vi2 - buf[6, b]
+        f, heat, wbar, mu = pair_terms(
+            d0, d1, d2, r2[b], dv0, dv1, dv2, hi_, hinv_i, gn_i, wn_i, ci, rhoi, pri, ali,
+            buf[3, b], buf[7, b], buf[8, b], buf[9, b], buf[10, b], buf[11, b], buf[12, b],
+            buf[13, b], buf[14, b], beta_fixed, xs_on)
+        a0 -= f * d0
+        a1 -= f * d1
+        a2 -= f * d2
+        du += heat
+        xs0 -= wbar * dv0
+        xs1 -= wbar * dv1
+        xs2 -= wbar * dv2
+        mumax = max(mumax, -mu)
+        nbb = max(nbb, pbin[b])
+    acc[i, 0] = a0
+    acc[i, 1] = a1
+    acc[i, 2] = a2
+    dudt[i] = du
+    xsph[i, 0] = epsilon * xs0
+    xsph[i, 1] = epsilon * xs1
+    xsph[i, 2] = epsilon * xs2
+    mu_max[i] = mumax
+    neighbour_bin[i] = nbb

@@ -55,7 +55,7 @@ PER_PARTICLE = (
 )
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, error_model="numpy", parallel=True)
 def predict(tick, tick_dt, ndim, xb, kx, vb, kv, ub, ku, alb, kal, hb, divv, th, tb, x, v, u,
             alpha, h, kind, lo, hi):
     """Predict every particle to `tick`; reflect at reflective walls.
@@ -86,7 +86,7 @@ def predict(tick, tick_dt, ndim, xb, kx, vb, kv, ub, ku, alb, kal, hb, divv, th,
     return out.max() if n else 0.0
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, error_model="numpy", parallel=True)
 def choose_bins(idx, h, c, divv, alpha, beta_fixed, mu_max, acc, neighbour_bin, courant,
                 force_factor, dt_max, max_bin, limiter_levels, wanted):
     """Bin each particle starting a step asks for (Courant, force, limiter); -1 below the floor."""
@@ -107,7 +107,7 @@ def choose_bins(idx, h, c, divv, alpha, beta_fixed, mu_max, acc, neighbour_bin, 
         wanted[i] = n if n <= max_bin and dt > 0.0 else -1
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def allowed_bin(n_old, n_req, tick, ticks_per_dtmax):
     """Deepen at once; lengthen only while the time is a multiple of the longer step."""
     if n_req >= n_old:
@@ -118,7 +118,7 @@ def allowed_bin(n_old, n_req, tick, ticks_per_dtmax):
     return n
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, error_model="numpy", parallel=True)
 def set_bins(idx, tick, ticks_per_dtmax, wanted, bins, global_bin):
     """Move the particles starting a step to their new bins (global_bin >= 0 forces one bin)."""
     for k in prange(idx.shape[0]):
@@ -127,7 +127,7 @@ def set_bins(idx, tick, ticks_per_dtmax, wanted, bins, global_bin):
         bins[i] = allowed_bin(bins[i], n_req, tick, ticks_per_dtmax)
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, error_model="numpy", parallel=True)
 def leapfrog_update(idx, tick, tick_dt, ticks_per_dtmax, bins, x, v, u, alpha, xb, kx, vb, kv,
                     ub, ku, alb, kal, acc, dudt, dalpha, xsph, tb, next_eval):
     """Closing half kick of the step that ends now, opening half kick and drift of the next."""
@@ -154,7 +154,7 @@ def leapfrog_update(idx, tick, tick_dt, ticks_per_dtmax, bins, x, v, u, alpha, x
         next_eval[i] = tick + length
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, error_model="numpy", parallel=True)
 def rk2_update(idx, tick, ticks_per_dtmax, bins, phase, x, v, u, alpha, xb, kx, vb, kv, ub, ku,
                alb, kal, acc, dudt, dalpha, xsph, tb, next_eval):
     """Midpoint Runge-Kutta: rates k1 at the start of a step, k2 at its midpoint."""
@@ -180,7 +180,7 @@ def rk2_update(idx, tick, ticks_per_dtmax, bins, phase, x, v, u, alpha, xb, kx, 
             phase[i] = 0
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def first_bad(idx, acc, dudt, h, rho, u, adiabatic, h_min):
     """First active particle with a non-finite or unphysical value: (index, code) or (-1, 0)."""
     for k in range(idx.shape[0]):
@@ -393,9 +393,9 @@ class Simulation:
         t_nb = time.perf_counter()
 
         h_pred = self.h[idx]
-        density_pass(leaves, active, offs, slices, *tree.arrays(), self.x, self.v, self.mass,
-                     self.h, self.rho, self.divv, self.nneigh, self.status, signs, offsets,
-                     p.ndim, p.hfact, p.h_tolerance)
+        density_pass(leaves, active, offs, slices, tree.depth, tree.start, tree.end, tree.box_lo,
+                     tree.box_hi, self.x, self.v, self.mass, self.h, self.rho, self.divv,
+                     self.nneigh, self.status, signs, offsets, p.ndim, p.hfact, p.h_tolerance)
         status = self.status[idx]
         wider = idx[status == NEED_WIDER]
         if wider.size:
@@ -429,10 +429,11 @@ class Simulation:
                  p.pressure_switch, p.external_pressure, c, p_over_rho2)
         hinv, wnorm, gnorm = np.empty(self.n), np.empty(self.n), np.empty(self.n)
         kernel_norms(self.h, p.ndim, hinv, wnorm, gnorm)
-        force_pass(leaves, active, offs, slices, *tree.arrays(), self.x, self.v, self.mass,
-                   self.h, hinv, wnorm, gnorm, self.rho, c, p_over_rho2, self.alpha,
-                   p.beta_fixed, self.bin, signs, offsets, p.xsph_epsilon, self.acc, self.dudt,
-                   self.xsph, self.mu_max, self.neighbour_bin)
+        force_pass(leaves, active, offs, slices, tree.depth, tree.start, tree.end, tree.box_lo,
+                   tree.box_hi, self.x, self.v, self.mass, self.h, hinv, wnorm, gnorm, self.rho,
+                   c, p_over_rho2, self.alpha, p.beta_fixed, self.bin, signs, offsets,
+                   p.xsph_epsilon, self.acc, self.dudt, self.xsph, self.mu_max,
+                   self.neighbour_bin)
         if self.external is not None and idx.size:
             xa = self.x[idx]
             ax, ay, az = self.external.acceleration(xa[:, 0], xa[:, 1], xa[:, 2],
@@ -602,7 +603,7 @@ class Simulation:
         return sim
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _leaf_index(idx, leaf_starts, n_leaves):
     """Leaf number of each listed particle (leaves are contiguous, in order)."""
     out = np.empty(idx.shape[0], dtype=np.int64)

@@ -15,7 +15,7 @@ from numba import njit, prange
 SUPPORT = 2.0  # kernel radius in units of h
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def sigma(ndim):
     """Normalisation constant sigma_d of the M4 kernel."""
     if ndim == 1:
@@ -25,7 +25,7 @@ def sigma(ndim):
     return 1.0 / math.pi
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def w_q(q):
     """Dimensionless kernel shape w(q) = (2 - q)_+^3 / 4 - (1 - q)_+^3 (the same polynomials as
     above, written without branches: the pair loops mispredict a q < 1 test)."""
@@ -34,7 +34,7 @@ def w_q(q):
     return 0.25 * a * a * a - b * b * b
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def dw_q(q):
     """Derivative dw/dq = -3/4 (2 - q)_+^2 + 3 (1 - q)_+^2."""
     a = max(2.0 - q, 0.0)
@@ -42,26 +42,26 @@ def dw_q(q):
     return -0.75 * a * a + 3.0 * b * b
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def kernel(r, h, ndim):
     """W(r, h)."""
     return sigma(ndim) / h ** ndim * w_q(r / h)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def kernel_dr(r, h, ndim):
     """dW/dr (<= 0); the gradient is dW/dr * (r_i - r_j)/|r_i - r_j|."""
     return sigma(ndim) / h ** (ndim + 1) * dw_q(r / h)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def kernel_dh(r, h, ndim):
     """dW/dh = -sigma/h^(d+1) [d w(q) + q w'(q)], used by the Newton iteration for h."""
     q = r / h
     return -sigma(ndim) / h ** (ndim + 1) * (ndim * w_q(q) + q * dw_q(q))
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def kernel_array(r, h, ndim):
     """Vectorised W(r, h) for tests and renderers (r array, scalar h)."""
     out = np.empty(r.shape[0])
@@ -70,7 +70,7 @@ def kernel_array(r, h, ndim):
     return out
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def kernel_dr_array(r, h, ndim):
     """Vectorised dW/dr(r, h)."""
     out = np.empty(r.shape[0])
@@ -79,7 +79,7 @@ def kernel_dr_array(r, h, ndim):
     return out
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, error_model="numpy", parallel=True)
 def kernel_norms(h, ndim, hinv, wnorm, gnorm):
     """Per-particle 1/h, sigma/h^d and sigma/h^(d+1), so pair loops need no powers."""
     s = sigma(ndim)

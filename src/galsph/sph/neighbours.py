@@ -16,7 +16,7 @@ leaf's box against each particle before looking at its particles.  The cost is O
 build and O(log N + k) per leaf walk, whatever the spread of h.
 """
 import numpy as np
-from numba import njit, prange
+from numba import literal_unroll, njit, prange
 
 from .boundaries import MAX_IMAGES, PERIODIC, images_near
 
@@ -26,7 +26,7 @@ SLICE_COLS = 2
 LEAF_SLICES = 128
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def tree_depth(n, leaf_size):
     """Smallest depth whose leaves hold at most `leaf_size` particles."""
     depth = 0
@@ -35,7 +35,7 @@ def tree_depth(n, leaf_size):
     return depth
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def node_ranges(n, depth):
     """First and one-past-last particle of every node, in heap order."""
     nnodes = (1 << (depth + 1)) - 1
@@ -54,7 +54,7 @@ def node_ranges(n, depth):
     return start, end
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _select(keys, idx, lo, hi, kth):
     """Partial sort of keys[lo..hi] (and idx alongside) so that keys[kth] is in sorted position."""
     while hi > lo:
@@ -90,7 +90,7 @@ def _select(keys, idx, lo, hi, kth):
             return
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, error_model="numpy", parallel=True)
 def build_order(x, depth, start, end):
     """Permutation that sorts particles into the kd-tree (median split on the longest axis)."""
     n = x.shape[0]
@@ -122,7 +122,7 @@ def build_order(x, depth, start, end):
     return perm
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, error_model="numpy", parallel=True)
 def refit(x, h, depth, start, end, box_lo, box_hi, hmax, boxes):
     """Recompute node bounding boxes (if `boxes`) and largest h bottom-up, in place.
 
@@ -155,7 +155,7 @@ def refit(x, h, depth, start, end, box_lo, box_hi, hmax, boxes):
                 box_hi[k, a] = max(box_hi[l, a], box_hi[r, a])
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def box_gap2(qlo, qhi, nlo, nhi):
     """Squared distance between two axis-aligned boxes (0 if they overlap)."""
     d2 = 0.0
@@ -166,80 +166,113 @@ def box_gap2(qlo, qhi, nlo, nhi):
     return d2
 
 
-@njit(cache=True, inline="always")
-def image_gap2(x0, x1, x2, k, m, box_lo, box_hi, signs, offsets):
-    """Squared distance from the point x to image m of the box of node k."""
-    d2 = 0.0
-    for a in range(3):
-        xa = x0 if a == 0 else (x1 if a == 1 else x2)
-        if signs[m, a] > 0.0:
-            blo = box_lo[k, a] + offsets[m, a]
-            bhi = box_hi[k, a] + offsets[m, a]
-        else:
-            blo = offsets[m, a] - box_hi[k, a]
-            bhi = offsets[m, a] - box_lo[k, a]
-        g = max(blo - xa, xa - bhi)
-        if g > 0.0:
-            d2 += g * g
-    return d2
+# ---------------------------------------------------------------- leaf candidate buffers
+#
+# The density and force passes work leaf by leaf.  The particles of a leaf's candidate leaves
+# that can reach the leaf are copied once into a buffer (structure of arrays, one row per field,
+# images applied) in the order of the candidate leaves; each particle of the leaf then picks its
+# neighbours from it with a vectorisable test and a branchless compaction, and sums over them in
+# buffer order.  So every sum is taken in a fixed order, whatever the thread count, and while a
+# particle sums, its neighbours' data lie together in L1 cache.
+
+# buffer rows: position (images applied), h, velocity (image signs applied), then the scalars
+# the pass asks for
+ROW_X, ROW_H, ROW_V, ROW_SCALARS = 0, 3, 4, 7
+# parallel loops over leaves: CHUNKS tasks, each taking every CHUNKS-th block of BLOCK leaves,
+# so that a clustered stretch of expensive leaves is shared by all threads
+CHUNKS = 64
+BLOCK = 4
+# a buffer may hold particles up to this factor beyond the reach it promises (guards rounding)
+REACH_MARGIN = 1.0 + 1e-9
+# Indices in the hot loops are unsigned (np.uint64 counters, uint32/uint8 index arrays): numba
+# wraps negative indices Python-style, which costs a compare and a select per access and keeps
+# LLVM from vectorising the loop; an unsigned index needs neither.  (Mixing uint64 with int64 in
+# arithmetic gives float64 in numba, so counts go back to int64 before they are used.)
+U = np.uint64
 
 
-@njit(cache=True, inline="always")
-def gather(i, slices, s0, s1, start, end, box_lo, box_hi, hmax, x, signs, offsets, h_i, slack,
-           symmetric, cj, cm, cr2):
-    """Candidates of particle i from its leaf's candidate leaves: indices, images and r^2.
+@njit(cache=True, error_model="numpy")
+def candidate_count(slices, s0, s1, start, end):
+    """Particles held by candidate leaves s0..s1."""
+    total = 0
+    for r in range(s0, s1):
+        total += end[slices[r, 0]] - start[slices[r, 0]]
+    return total
 
-    Keeps j (or its image) within 2 slack h_i, or, if `symmetric`, within 2 slack max(h_i, hmax
-    of j's leaf), an upper bound on 2 max(h_i, h_j).  Leaves whose box lies beyond that are skipped
-    whole.  The compaction is branchless (every candidate is written, the count advances only for
-    those in range): a data-dependent branch here costs more than the stores.  `cj`, `cm`, `cr2`
-    must hold as many entries as the candidate leaves have particles.  Returns the count.
+
+@njit(cache=True, error_model="numpy")
+def leaf_buffer(rows, size):
+    """Buffer for `size` candidates: fields F[rows, size], particle index, image number and
+    timestep bin of each, and per-particle scratch (r^2, a keep flag, the selected positions)."""
+    return (np.empty((rows, size)), np.empty(size, dtype=np.uint32),
+            np.empty(size, dtype=np.uint8), np.empty(size, dtype=np.int64), np.empty(size),
+            np.empty(size, dtype=np.uint8), np.empty(size, dtype=np.uint32))
+
+
+@njit(cache=True, error_model="numpy")
+def fill_candidates(slices, s0, s1, start, end, own, qlo, qhi, hq, slack, x, h, v, scalars,
+                    bins, signs, offsets, buf, pj, pm, pbin):
+    """Copy the particles of candidate leaves s0..s1 that may lie within 2 slack max(hq, h_j)
+    of the query box [qlo, qhi] into the buffer, in order (rows: see ROW_*; `scalars` is a tuple
+    of per-particle arrays for the rows from ROW_SCALARS on; `bins` is gathered into pbin unless
+    it is empty).
+
+    Returns the count and the buffer position of the first particle of leaf `own` (seen
+    directly; -1 if absent), whose particles, all inside the box, are all kept.
     """
-    n = 0
-    xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
+    b = U(0)
+    own_first = -1
+    reach = 2.0 * slack
+    with_bins = bins.shape[0] > 0
     for r in range(s0, s1):
         k = slices[r, 0]
         m = slices[r, 1]
-        reach = 2.0 * slack * (max(h_i, hmax[k]) if symmetric else h_i)
-        r2max = reach * reach
-        if image_gap2(xi0, xi1, xi2, k, m, box_lo, box_hi, signs, offsets) >= r2max:
-            continue
-        if m == 0:
-            for j in range(start[k], end[k]):
-                d0 = xi0 - x[j, 0]
-                d1 = xi1 - x[j, 1]
-                d2 = xi2 - x[j, 2]
-                r2 = d0 * d0 + d1 * d1 + d2 * d2
-                cj[n] = j
-                cm[n] = 0
-                cr2[n] = r2
-                n += (r2 < r2max) & (j != i)
-        else:
-            s_0, s_1, s_2 = signs[m, 0], signs[m, 1], signs[m, 2]
-            o0, o1, o2 = offsets[m, 0], offsets[m, 1], offsets[m, 2]
-            for j in range(start[k], end[k]):
-                d0 = xi0 - (s_0 * x[j, 0] + o0)
-                d1 = xi1 - (s_1 * x[j, 1] + o1)
-                d2 = xi2 - (s_2 * x[j, 2] + o2)
-                r2 = d0 * d0 + d1 * d1 + d2 * d2
-                cj[n] = j
-                cm[n] = m
-                cr2[n] = r2
-                n += r2 < r2max
-    return n
+        if k == own and m == 0:
+            own_first = np.int64(b)
+        s_0, s_1, s_2 = signs[m, 0], signs[m, 1], signs[m, 2]
+        o0, o1, o2 = offsets[m, 0], offsets[m, 1], offsets[m, 2]
+        for j in range(U(start[k]), U(end[k])):
+            p0 = s_0 * x[j, 0] + o0
+            p1 = s_1 * x[j, 1] + o1
+            p2 = s_2 * x[j, 2] + o2
+            g0 = max(max(qlo[0] - p0, p0 - qhi[0]), 0.0)
+            g1 = max(max(qlo[1] - p1, p1 - qhi[1]), 0.0)
+            g2 = max(max(qlo[2] - p2, p2 - qhi[2]), 0.0)
+            hj = h[j]
+            lim = reach * max(hq, hj)
+            if g0 * g0 + g1 * g1 + g2 * g2 >= lim * lim * REACH_MARGIN:
+                continue
+            buf[0, b] = p0
+            buf[1, b] = p1
+            buf[2, b] = p2
+            buf[3, b] = hj
+            buf[4, b] = s_0 * v[j, 0]
+            buf[5, b] = s_1 * v[j, 1]
+            buf[6, b] = s_2 * v[j, 2]
+            row = ROW_SCALARS
+            for arr in literal_unroll(scalars):
+                buf[row, b] = arr[j]
+                row += 1
+            if with_bins:
+                pbin[b] = bins[j]
+            pj[b] = j
+            pm[b] = m
+            b += U(1)
+    return np.int64(b), own_first
 
 
-@njit(cache=True)
-def gather_buffers(slices, s0, s1, start, end):
-    """Index, image and r^2 buffers for `gather`, as large as candidate leaves s0..s1 hold."""
-    total = 1
-    for r in range(s0, s1):
-        total += end[slices[r, 0]] - start[slices[r, 0]]
-    return (np.empty(total, dtype=np.int32), np.empty(total, dtype=np.int8),
-            np.empty(total))
+@njit(cache=True, error_model="numpy", inline="always")
+def compact(n, keep, sel):
+    """Positions b < n with keep[b] set, in order, into sel; returns their count.  Branchless:
+    a data-dependent branch here costs more than the stores."""
+    c = U(0)
+    for b in range(n):
+        sel[c] = b
+        c += keep[b]
+    return np.int64(c)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def walk(qlo, qhi, radius, symmetric, image, depth, start, end, box_lo, box_hi, hmax, out, nout,
          stack):
     """Append to `out` the leaves within reach of the query box; returns the new count or -1.
@@ -277,7 +310,7 @@ def walk(qlo, qhi, radius, symmetric, image, depth, start, end, box_lo, box_hi, 
     return nout
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def collect(qlo, qhi, radius, symmetric, image_radius, depth, start, end, box_lo, box_hi,
             hmax, kind, lo, hi, signs, offsets, out, ids, stack):
     """Candidate leaves of a query box, seen directly and through the images near its walls.
@@ -307,7 +340,7 @@ def collect(qlo, qhi, radius, symmetric, image_radius, depth, start, end, box_lo
     return nout
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def collect_grow(qlo, qhi, radius, symmetric, image_radius, depth, start, end, box_lo, box_hi,
                  hmax, kind, lo, hi, signs, offsets, capacity):
     """`collect` into a buffer that grows until the candidates fit; returns (slices, count)."""
@@ -322,7 +355,7 @@ def collect_grow(qlo, qhi, radius, symmetric, image_radius, depth, start, end, b
         capacity *= 2
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, error_model="numpy", parallel=True)
 def leaf_slices(leaves, hfac, margin, depth, start, end, box_lo, box_hi, hmax, kind, lo, hi,
                 signs, offsets):
     """Candidate leaves of every listed leaf, as CSR arrays (offsets into `slices`, slices).
@@ -417,7 +450,7 @@ class KDTree:
         return (self.depth, self.start, self.end, self.box_lo, self.box_hi, self.hmax)
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, error_model="numpy", parallel=True)
 def _count_or_fill(x, h, symmetric, depth, start, end, box_lo, box_hi, hmax, kind, lo, hi,
                    signs, offsets, list_offsets, fill, indices):
     """Neighbours of each particle within 2h_i (gather) or 2max(h_i, h_j) (symmetric)."""

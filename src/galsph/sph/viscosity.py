@@ -14,7 +14,7 @@ denominator is the usual guard against r -> 0 (Monaghan 1992); the thesis omits 
 from numba import njit, prange
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def pair_viscosity(vdotr, r2, hbar, cbar, rhobar, alpha_ij, beta_ij):
     """(Pi_ij, mu_ij) of eq 2.10; vdotr = (v_i - v_j).(r_i - r_j).
 
@@ -25,7 +25,7 @@ def pair_viscosity(vdotr, r2, hbar, cbar, rhobar, alpha_ij, beta_ij):
     return (-alpha_ij * cbar * mu + beta_ij * mu * mu) / rhobar, mu
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, error_model="numpy", parallel=True)
 def alpha_rate(idx, alpha, divv, c, h, alpha_star, c1, source_factor, out):
     """d alpha / dt of eq 2.12: decay to alpha* on h/(C1 c) plus source_factor max(-div v, 0)."""
     for k in prange(idx.shape[0]):
