@@ -17,7 +17,7 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from .kernel import dw_q, sigma, w_q
+from .kernel import SUM_FASTMATH, dw_q, sigma, w_q
 from .neighbours import (BLOCK, CHUNKS, ROW_SCALARS, candidate_count, collect_grow, compact,
                          fill_candidates, leaf_buffer)
 
@@ -64,7 +64,7 @@ def _prepare(x, v, i, n, sel, buf, r2, fr, fm, fdvdx):
         fdvdx[q] = acc / r if r > 0.0 else 0.0
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", fastmath=SUM_FASTMATH)
 def _solve_h(mi, h, rlim, n, fr, fm, fdvdx, ndim, hfact, tol):
     """Newton-bisection solution of rho(h) = m (hfact/h)^d over a filtered candidate list
     (separations fr, masses fm, (v_j - v_i).(r_i - r_j)/r in fdvdx).

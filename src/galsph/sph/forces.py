@@ -16,7 +16,7 @@ import math
 
 from numba import njit, prange
 
-from .kernel import dw_q, w_q
+from .kernel import SUM_FASTMATH, dw_q, w_q
 from .neighbours import (BLOCK, CHUNKS, ROW_SCALARS, candidate_count, compact, fill_candidates,
                          leaf_buffer)
 from .viscosity import pair_viscosity
@@ -62,7 +62,7 @@ def _force_set(xi0, xi1, xi2, h_i, n, buf, r2, keep, sel):
     return compact(n, keep, sel)
 
 
-@njit(cache=True, error_model="numpy", parallel=True)
+@njit(cache=True, error_model="numpy", parallel=True, fastmath=SUM_FASTMATH)
 def force_pass(leaves, active, slice_offsets, slices, depth, start, end, box_lo, box_hi, x, v, m,
                h, hinv, wnorm, gnorm, rho, c, p_over_rho2, alpha, beta_fixed, bins, signs,
                offsets, epsilon, acc, dudt, xsph, mu_max, neighbour_bin):
