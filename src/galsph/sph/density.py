@@ -18,8 +18,8 @@ import numpy as np
 from numba import njit, prange
 
 from .kernel import SUM_FASTMATH, dw_q, sigma, w_q
-from .neighbours import (BLOCK, CHUNKS, ROW_SCALARS, candidate_count, collect_grow, compact,
-                         fill_candidates, leaf_buffer)
+from .neighbours import (BLOCK, CHUNKS, candidate_count, collect_grow, compact, fill_candidates,
+                         leaf_buffer)
 
 # h may grow by this factor over its predicted value without a new neighbour walk
 SLACK = 1.1
@@ -48,7 +48,7 @@ def _gather_set(x, i, reach, self_pos, n, buf, r2, keep, sel):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _prepare(x, v, i, n, sel, buf, r2, fr, fm, fdvdx):
+def _prepare(x, v, m, i, n, sel, buf, pj, r2, fr, fm, fdvdx):
     """For the selected candidates: r, m_j and (v_j - v_i).(r_i - r_j)/r."""
     xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
     vi0, vi1, vi2 = v[i, 0], v[i, 1], v[i, 2]
@@ -60,7 +60,7 @@ def _prepare(x, v, i, n, sel, buf, r2, fr, fm, fdvdx):
         acc += (buf[6, b] - vi2) * (xi2 - buf[2, b])
         r = math.sqrt(r2[b])
         fr[q] = r
-        fm[q] = buf[ROW_SCALARS, b]
+        fm[q] = m[pj[b]]
         fdvdx[q] = acc / r if r > 0.0 else 0.0
 
 
@@ -142,9 +142,8 @@ def density_pass(leaves, active, slice_offsets, slices, depth, start, end, box_l
     """
     first_leaf = (1 << depth) - 1
     nleaf = leaves.shape[0]
-    none = np.empty(0, dtype=np.int64)
     for t in prange(CHUNKS):
-        buf, pj, pm, pbin, r2, keep, sel = leaf_buffer(ROW_SCALARS + 1, 256)
+        buf, pj, pm, r2, keep, sel = leaf_buffer(256)
         fr, fm, fdvdx = _solve_buffers(256)
         for blk in range(t, (nleaf + BLOCK - 1) // BLOCK, CHUNKS):
             for c in range(blk * BLOCK, min(blk * BLOCK + BLOCK, nleaf)):
@@ -153,14 +152,13 @@ def density_pass(leaves, active, slice_offsets, slices, depth, start, end, box_l
                 s1 = slice_offsets[c + 1]
                 tot = candidate_count(slices, s0, s1, start, end)
                 if tot > pj.shape[0]:
-                    buf, pj, pm, pbin, r2, keep, sel = leaf_buffer(ROW_SCALARS + 1, 2 * tot)
+                    buf, pj, pm, r2, keep, sel = leaf_buffer(2 * tot)
                     fr, fm, fdvdx = _solve_buffers(2 * tot)
                 hleaf = 0.0
                 for i in range(start[k], end[k]):
                     hleaf = max(hleaf, h[i])
                 nb, own = fill_candidates(slices, s0, s1, start, end, k, box_lo[k], box_hi[k],
-                                          hleaf, SLACK, x, h, v, (m,), none, signs, offsets,
-                                          buf, pj, pm, pbin)
+                                          hleaf, SLACK, x, h, v, signs, offsets, buf, pj, pm)
                 rwalk = 2.0 * SLACK * hleaf
                 for i in range(start[k], end[k]):
                     if not active[i]:
@@ -169,14 +167,14 @@ def density_pass(leaves, active, slice_offsets, slices, depth, start, end, box_l
                     reach = 2.0 * SLACK * h0
                     self_pos = own + i - start[k]
                     n = _gather_set(x, i, reach, self_pos, nb, buf, r2, keep, sel)
-                    _prepare(x, v, i, n, sel, buf, r2, fr, fm, fdvdx)
+                    _prepare(x, v, m, i, n, sel, buf, pj, r2, fr, fm, fdvdx)
                     hi_, rho_i, dv, nn, st = _solve_h(m[i], h0, reach, n, fr, fm, fdvdx, ndim,
                                                        hfact, tol)
                     if st == NEED_WIDER and reach < rwalk:
                         # h outgrew its own slack: try again with all of the leaf's candidates
                         wide = 2.0 * (rwalk / (2.0 * h0)) * h0
                         n = _gather_set(x, i, wide, self_pos, nb, buf, r2, keep, sel)
-                        _prepare(x, v, i, n, sel, buf, r2, fr, fm, fdvdx)
+                        _prepare(x, v, m, i, n, sel, buf, pj, r2, fr, fm, fdvdx)
                         hi_, rho_i, dv, nn, st = _solve_h(m[i], hi_, rwalk, n, fr, fm, fdvdx,
                                                            ndim, hfact, tol)
                     _store(i, hi_, rho_i, dv, nn, st, h, rho, divv, nneigh, status)
@@ -186,7 +184,6 @@ def density_pass(leaves, active, slice_offsets, slices, depth, start, end, box_l
 def density_wider(idx, margin, x, v, m, h, rho, divv, nneigh, status, depth, start, end, box_lo,
                   box_hi, hmax, kind, lo, hi, signs, offsets, ndim, hfact, tol):
     """Finish the NEED_WIDER particles `idx` with their own, widening, neighbour walks."""
-    none = np.empty(0, dtype=np.int64)
     for c in prange(idx.shape[0]):
         i = idx[c]
         q = x[i]
@@ -196,16 +193,16 @@ def density_wider(idx, margin, x, v, m, h, rho, divv, nneigh, status, depth, sta
             out, nout = collect_grow(q, q, reach, False, reach + margin, depth, start, end,
                                      box_lo, box_hi, hmax, kind, lo, hi, signs, offsets, 64)
             tot = candidate_count(out, 0, nout, start, end)
-            buf, pj, pm, pbin, r2, keep, sel = leaf_buffer(ROW_SCALARS + 1, tot)
+            buf, pj, pm, r2, keep, sel = leaf_buffer(tot)
             fr, fm, fdvdx = _solve_buffers(tot)
-            nb, _ = fill_candidates(out, 0, nout, start, end, -1, q, q, h0, SLACK, x, h, v, (m,),
-                                    none, signs, offsets, buf, pj, pm, pbin)
+            nb, _ = fill_candidates(out, 0, nout, start, end, -1, q, q, h0, SLACK, x, h, v, signs,
+                                    offsets, buf, pj, pm)
             self_pos = -1
             for b in range(nb):
                 if pj[b] == i and pm[b] == 0:
                     self_pos = b
             n = _gather_set(x, i, reach, self_pos, nb, buf, r2, keep, sel)
-            _prepare(x, v, i, n, sel, buf, r2, fr, fm, fdvdx)
+            _prepare(x, v, m, i, n, sel, buf, pj, r2, fr, fm, fdvdx)
             hi_, rho_i, dv, nn, st = _solve_h(m[i], h0, reach, n, fr, fm, fdvdx, ndim, hfact,
                                                tol)
             _store(i, hi_, rho_i, dv, nn, st, h, rho, divv, nneigh, status)

@@ -17,8 +17,7 @@ import math
 from numba import njit, prange
 
 from .kernel import SUM_FASTMATH, dw_q, w_q
-from .neighbours import (BLOCK, CHUNKS, ROW_SCALARS, candidate_count, compact, fill_candidates,
-                         leaf_buffer)
+from .neighbours import BLOCK, CHUNKS, candidate_count, compact, fill_candidates, leaf_buffer
 from .viscosity import pair_viscosity
 
 
@@ -76,10 +75,8 @@ def force_pass(leaves, active, slice_offsets, slices, depth, start, end, box_lo,
     """
     first_leaf = (1 << depth) - 1
     nleaf = leaves.shape[0]
-    scalars = (hinv, gnorm, wnorm, c, rho, p_over_rho2, alpha, m)
-    rows = ROW_SCALARS + len(scalars)
     for t in prange(CHUNKS):
-        buf, pj, pm, pbin, r2, keep, sel = leaf_buffer(rows, 256)
+        buf, pj, pm, r2, keep, sel = leaf_buffer(256)
         for blk in range(t, (nleaf + BLOCK - 1) // BLOCK, CHUNKS):
             for c_ in range(blk * BLOCK, min(blk * BLOCK + BLOCK, nleaf)):
                 k = first_leaf + leaves[c_]
@@ -87,27 +84,25 @@ def force_pass(leaves, active, slice_offsets, slices, depth, start, end, box_lo,
                 s1 = slice_offsets[c_ + 1]
                 tot = candidate_count(slices, s0, s1, start, end)
                 if tot > pj.shape[0]:
-                    buf, pj, pm, pbin, r2, keep, sel = leaf_buffer(rows, 2 * tot)
+                    buf, pj, pm, r2, keep, sel = leaf_buffer(2 * tot)
                 hleaf = 0.0
                 for i in range(start[k], end[k]):
                     hleaf = max(hleaf, h[i])
                 nb, _ = fill_candidates(slices, s0, s1, start, end, k, box_lo[k], box_hi[k],
-                                        hleaf, 1.0, x, h, v, scalars, bins, signs, offsets, buf,
-                                        pj, pm, pbin)
+                                        hleaf, 1.0, x, h, v, signs, offsets, buf, pj, pm)
                 for i in range(start[k], end[k]):
                     if active[i]:
-                        _particle_forces(i, nb, buf, pbin, r2, keep, sel, x, v, h, hinv, wnorm,
+                        _particle_forces(i, nb, buf, pj, r2, keep, sel, x, v, m, h, hinv, wnorm,
                                          gnorm, rho, c, p_over_rho2, alpha, beta_fixed, bins,
                                          epsilon, acc, dudt, xsph, mu_max, neighbour_bin)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _particle_forces(i, nb, buf, pbin, r2, keep, sel, x, v, h, hinv, wnorm, gnorm, rho, c,
+def _particle_forces(i, nb, buf, pj, r2, keep, sel, x, v, m, h, hinv, wnorm, gnorm, rho, c,
                      p_over_rho2, alpha, beta_fixed, bins, epsilon, acc, dudt, xsph, mu_max,
                      neighbour_bin):
     """The sums of eqs 2.6 and 2.13 and the energy equation for particle i over the buffered
-    candidates (rows: ROW_* of `neighbours`, then hinv, gnorm, wnorm, c, rho, P/rho^2, alpha,
-    m)."""
+    candidates."""
     xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
     vi0, vi1, vi2 = v[i, 0], v[i, 1], v[i, 2]
     hi_ = h[i]
@@ -131,6 +126,7 @@ def _particle_forces(i, nb, buf, pbin, r2, keep, sel, x, v, h, hinv, wnorm, gnor
     nbb = bins[i]
     for q in range(n):
         b = sel[q]
+        j = pj[b]
         d0 = xi0 - buf[0, b]
         d1 = xi1 - buf[1, b]
         d2 = xi2 - buf[2, b]
@@ -139,8 +135,8 @@ def _particle_forces(i, nb, buf, pbin, r2, keep, sel, x, v, h, hinv, wnorm, gnor
         dv2 = vi2 - buf[6, b]
         f, heat, wbar, mu = pair_terms(
             d0, d1, d2, r2[b], dv0, dv1, dv2, hi_, hinv_i, gn_i, wn_i, ci, rhoi, pri, ali,
-            buf[3, b], buf[7, b], buf[8, b], buf[9, b], buf[10, b], buf[11, b], buf[12, b],
-            buf[13, b], buf[14, b], beta_fixed, xs_on)
+            buf[3, b], hinv[j], gnorm[j], wnorm[j], c[j], rho[j], p_over_rho2[j], alpha[j], m[j],
+            beta_fixed, xs_on)
         a0 -= f * d0
         a1 -= f * d1
         a2 -= f * d2
@@ -149,7 +145,7 @@ def _particle_forces(i, nb, buf, pbin, r2, keep, sel, x, v, h, hinv, wnorm, gnor
         xs1 -= wbar * dv1
         xs2 -= wbar * dv2
         mumax = max(mumax, -mu)
-        nbb = max(nbb, pbin[b])
+        nbb = max(nbb, bins[j])
     acc[i, 0] = a0
     acc[i, 1] = a1
     acc[i, 2] = a2

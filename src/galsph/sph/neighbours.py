@@ -16,7 +16,7 @@ leaf's box against each particle before looking at its particles.  The cost is O
 build and O(log N + k) per leaf walk, whatever the spread of h.
 """
 import numpy as np
-from numba import literal_unroll, njit, prange
+from numba import njit, prange
 
 from .boundaries import MAX_IMAGES, PERIODIC, images_near
 
@@ -168,16 +168,15 @@ def box_gap2(qlo, qhi, nlo, nhi):
 
 # ---------------------------------------------------------------- leaf candidate buffers
 #
-# The density and force passes work leaf by leaf.  The particles of a leaf's candidate leaves
-# that can reach the leaf are copied once into a buffer (structure of arrays, one row per field,
-# images applied) in the order of the candidate leaves; each particle of the leaf then picks its
-# neighbours from it with a vectorisable test and a branchless compaction, and sums over them in
-# buffer order.  So every sum is taken in a fixed order, whatever the thread count, and while a
-# particle sums, its neighbours' data lie together in L1 cache.
+# The density and force passes work leaf by leaf.  The positions, h and velocities of the
+# particles of a leaf's candidate leaves that can reach the leaf are copied once into a buffer
+# (structure of arrays, images applied), in the order of the candidate leaves; each particle of
+# the leaf then picks its neighbours from it with a vectorisable test and a branchless
+# compaction, and sums over them in buffer order, so every sum is taken in a fixed order,
+# whatever the thread count.
 
-# buffer rows: position (images applied), h, velocity (image signs applied), then the scalars
-# the pass asks for
-ROW_X, ROW_H, ROW_V, ROW_SCALARS = 0, 3, 4, 7
+# buffer rows: position (images applied), h, velocity (image signs applied)
+BUFFER_ROWS = 7
 # parallel loops over leaves: CHUNKS tasks, each taking every CHUNKS-th block of BLOCK leaves,
 # so that a clustered stretch of expensive leaves is shared by all threads
 CHUNKS = 64
@@ -201,21 +200,20 @@ def candidate_count(slices, s0, s1, start, end):
 
 
 @njit(cache=True, error_model="numpy")
-def leaf_buffer(rows, size):
-    """Buffer for `size` candidates: fields F[rows, size], particle index, image number and
-    timestep bin of each, and per-particle scratch (r^2, a keep flag, the selected positions)."""
-    return (np.empty((rows, size)), np.empty(size, dtype=np.uint32),
-            np.empty(size, dtype=np.uint8), np.empty(size, dtype=np.int64), np.empty(size),
-            np.empty(size, dtype=np.uint8), np.empty(size, dtype=np.uint32))
+def leaf_buffer(size):
+    """Buffer for `size` candidates: buf[BUFFER_ROWS, size], particle index and image number of
+    each, and per-particle scratch (r^2, a keep flag, the selected positions)."""
+    return (np.empty((BUFFER_ROWS, size)), np.empty(size, dtype=np.uint32),
+            np.empty(size, dtype=np.uint8), np.empty(size), np.empty(size, dtype=np.uint8),
+            np.empty(size, dtype=np.uint32))
 
 
 @njit(cache=True, error_model="numpy")
-def fill_candidates(slices, s0, s1, start, end, own, qlo, qhi, hq, slack, x, h, v, scalars,
-                    bins, signs, offsets, buf, pj, pm, pbin):
+def fill_candidates(slices, s0, s1, start, end, own, qlo, qhi, hq, slack, x, h, v, signs,
+                    offsets, buf, pj, pm):
     """Copy the particles of candidate leaves s0..s1 that may lie within 2 slack max(hq, h_j)
-    of the query box [qlo, qhi] into the buffer, in order (rows: see ROW_*; `scalars` is a tuple
-    of per-particle arrays for the rows from ROW_SCALARS on; `bins` is gathered into pbin unless
-    it is empty).
+    of the query box [qlo, qhi] into the buffer, in order (rows: position, h, velocity, with
+    the image applied); the passes read the rest of a neighbour's data through pj.
 
     Returns the count and the buffer position of the first particle of leaf `own` (seen
     directly; -1 if absent), whose particles, all inside the box, are all kept.
@@ -223,7 +221,6 @@ def fill_candidates(slices, s0, s1, start, end, own, qlo, qhi, hq, slack, x, h, 
     b = U(0)
     own_first = -1
     reach = 2.0 * slack
-    with_bins = bins.shape[0] > 0
     for r in range(s0, s1):
         k = slices[r, 0]
         m = slices[r, 1]
@@ -249,12 +246,6 @@ def fill_candidates(slices, s0, s1, start, end, own, qlo, qhi, hq, slack, x, h, 
             buf[4, b] = s_0 * v[j, 0]
             buf[5, b] = s_1 * v[j, 1]
             buf[6, b] = s_2 * v[j, 2]
-            row = ROW_SCALARS
-            for arr in literal_unroll(scalars):
-                buf[row, b] = arr[j]
-                row += 1
-            if with_bins:
-                pbin[b] = bins[j]
             pj[b] = j
             pm[b] = m
             b += U(1)
