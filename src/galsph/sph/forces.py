@@ -14,11 +14,15 @@ viscous heating (the Pi_ij/2 term).  Pi_ij is eq 2.10 (see `viscosity`).
 """
 import math
 
+import numpy as np
 from numba import njit, prange
 
 from .kernel import SUM_FASTMATH, dw_q, w_q
 from .neighbours import BLOCK, CHUNKS, candidate_count, compact, fill_candidates, leaf_buffer
 from .viscosity import pair_viscosity
+
+# pairs gathered and evaluated together by one vectorised loop (`_pair_block`)
+PAIR_BLOCK = 64
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -77,6 +81,8 @@ def force_pass(leaves, active, slice_offsets, slices, depth, start, end, box_lo,
     nleaf = leaves.shape[0]
     for t in prange(CHUNKS):
         buf, pj, pm, r2, keep, sel = leaf_buffer(256)
+        P = np.empty((16, PAIR_BLOCK))
+        out = np.empty((4, PAIR_BLOCK))
         for blk in range(t, (nleaf + BLOCK - 1) // BLOCK, CHUNKS):
             for c_ in range(blk * BLOCK, min(blk * BLOCK + BLOCK, nleaf)):
                 k = first_leaf + leaves[c_]
@@ -92,28 +98,37 @@ def force_pass(leaves, active, slice_offsets, slices, depth, start, end, box_lo,
                                         hleaf, 1.0, x, h, v, signs, offsets, buf, pj, pm)
                 for i in range(start[k], end[k]):
                     if active[i]:
-                        _particle_forces(i, nb, buf, pj, r2, keep, sel, x, v, m, h, hinv, wnorm,
-                                         gnorm, rho, c, p_over_rho2, alpha, beta_fixed, bins,
-                                         epsilon, acc, dudt, xsph, mu_max, neighbour_bin)
+                        _particle_forces(i, nb, buf, pj, r2, keep, sel, P, out, x, v, m, h, hinv,
+                                         wnorm, gnorm, rho, c, p_over_rho2, alpha, beta_fixed,
+                                         bins, epsilon, acc, dudt, xsph, mu_max, neighbour_bin)
+
+
+@njit(cache=True, error_model="numpy", fastmath=SUM_FASTMATH)
+def _pair_block(nq, P, out, hi_, hinv_i, gn_i, wn_i, ci, rhoi, pri, ali, beta_fixed, xs_on):
+    """pair_terms of nq gathered pairs (P rows: d, r^2, dv, then h, hinv, gnorm, wnorm, c, rho,
+    P/rho^2, alpha, m of j) into out rows (f, heat, wbar, mu): one vectorised loop."""
+    for q in range(nq):
+        f, heat, wbar, mu = pair_terms(
+            P[0, q], P[1, q], P[2, q], P[3, q], P[4, q], P[5, q], P[6, q], hi_, hinv_i, gn_i,
+            wn_i, ci, rhoi, pri, ali, P[7, q], P[8, q], P[9, q], P[10, q], P[11, q], P[12, q],
+            P[13, q], P[14, q], P[15, q], beta_fixed, xs_on)
+        out[0, q] = f
+        out[1, q] = heat
+        out[2, q] = wbar
+        out[3, q] = mu
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _particle_forces(i, nb, buf, pj, r2, keep, sel, x, v, m, h, hinv, wnorm, gnorm, rho, c,
-                     p_over_rho2, alpha, beta_fixed, bins, epsilon, acc, dudt, xsph, mu_max,
+def _particle_forces(i, nb, buf, pj, r2, keep, sel, P, out, x, v, m, h, hinv, wnorm, gnorm, rho,
+                     c, p_over_rho2, alpha, beta_fixed, bins, epsilon, acc, dudt, xsph, mu_max,
                      neighbour_bin):
     """The sums of eqs 2.6 and 2.13 and the energy equation for particle i over the buffered
-    candidates."""
+    candidates, PAIR_BLOCK pairs at a time: gathered into P, evaluated by `_pair_block`, summed.
+    """
     xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
     vi0, vi1, vi2 = v[i, 0], v[i, 1], v[i, 2]
     hi_ = h[i]
     n = _force_set(xi0, xi1, xi2, hi_, nb, buf, r2, keep, sel)
-    hinv_i = hinv[i]
-    gn_i = gnorm[i]
-    wn_i = wnorm[i]
-    ci = c[i]
-    rhoi = rho[i]
-    pri = p_over_rho2[i]
-    ali = alpha[i]
     xs_on = epsilon > 0.0
     a0 = 0.0
     a1 = 0.0
@@ -124,28 +139,41 @@ def _particle_forces(i, nb, buf, pj, r2, keep, sel, x, v, m, h, hinv, wnorm, gno
     xs2 = 0.0
     mumax = 0.0
     nbb = bins[i]
-    for q in range(n):
-        b = sel[q]
-        j = pj[b]
-        d0 = xi0 - buf[0, b]
-        d1 = xi1 - buf[1, b]
-        d2 = xi2 - buf[2, b]
-        dv0 = vi0 - buf[4, b]
-        dv1 = vi1 - buf[5, b]
-        dv2 = vi2 - buf[6, b]
-        f, heat, wbar, mu = pair_terms(
-            d0, d1, d2, r2[b], dv0, dv1, dv2, hi_, hinv_i, gn_i, wn_i, ci, rhoi, pri, ali,
-            buf[3, b], hinv[j], gnorm[j], wnorm[j], c[j], rho[j], p_over_rho2[j], alpha[j], m[j],
-            beta_fixed, xs_on)
-        a0 -= f * d0
-        a1 -= f * d1
-        a2 -= f * d2
-        du += heat
-        xs0 -= wbar * dv0
-        xs1 -= wbar * dv1
-        xs2 -= wbar * dv2
-        mumax = max(mumax, -mu)
-        nbb = max(nbb, bins[j])
+    for q0 in range(0, n, PAIR_BLOCK):
+        nq = min(PAIR_BLOCK, n - q0)
+        for q in range(nq):
+            b = sel[q0 + q]
+            j = pj[b]
+            P[0, q] = xi0 - buf[0, b]
+            P[1, q] = xi1 - buf[1, b]
+            P[2, q] = xi2 - buf[2, b]
+            P[3, q] = r2[b]
+            P[4, q] = vi0 - buf[4, b]
+            P[5, q] = vi1 - buf[5, b]
+            P[6, q] = vi2 - buf[6, b]
+            P[7, q] = buf[3, b]
+            P[8, q] = hinv[j]
+            P[9, q] = gnorm[j]
+            P[10, q] = wnorm[j]
+            P[11, q] = c[j]
+            P[12, q] = rho[j]
+            P[13, q] = p_over_rho2[j]
+            P[14, q] = alpha[j]
+            P[15, q] = m[j]
+            nbb = max(nbb, bins[j])
+        _pair_block(nq, P, out, hi_, hinv[i], gnorm[i], wnorm[i], c[i], rho[i], p_over_rho2[i],
+                    alpha[i], beta_fixed, xs_on)
+        for q in range(nq):
+            f = out[0, q]
+            wbar = out[2, q]
+            a0 -= f * P[0, q]
+            a1 -= f * P[1, q]
+            a2 -= f * P[2, q]
+            du += out[1, q]
+            xs0 -= wbar * P[4, q]
+            xs1 -= wbar * P[5, q]
+            xs2 -= wbar * P[6, q]
+            mumax = max(mumax, -out[3, q])
     acc[i, 0] = a0
     acc[i, 1] = a1
     acc[i, 2] = a2
