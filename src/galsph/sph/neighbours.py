@@ -355,6 +355,7 @@ def leaf_slices(leaves, hfac, margin, depth, start, end, box_lo, box_hi, hmax, k
     every h inflated by `hfac` (>= 1) so that the density iteration can grow h without a new walk.
     `margin` is how far particles may have drifted out of a periodic box since the last rebuild.
     Each leaf walks once into a buffer of LEAF_SLICES entries; the few that need more walk again.
+    The leaves are shared among threads in interleaved blocks (CHUNKS, BLOCK).
     """
     nleaf = leaves.shape[0]
     first_leaf = (1 << depth) - 1
@@ -362,14 +363,24 @@ def leaf_slices(leaves, hfac, margin, depth, start, end, box_lo, box_hi, hmax, k
     image_radius = 2.0 * hreach[0] + margin
     buffer = np.empty((nleaf, LEAF_SLICES, SLICE_COLS), dtype=np.int32)
     counts = np.zeros(nleaf + 1, dtype=np.int64)
-    for c in prange(nleaf):
-        k = first_leaf + leaves[c]
-        out, nout = collect_grow(box_lo[k], box_hi[k], 2.0 * hreach[k], True, image_radius,
-                                 depth, start, end, box_lo, box_hi, hreach, kind, lo, hi, signs,
-                                 offsets, LEAF_SLICES)
-        counts[c + 1] = nout
-        if nout <= LEAF_SLICES:
-            buffer[c, :nout] = out[:nout]
+    for t in prange(CHUNKS):
+        out = np.empty((LEAF_SLICES, SLICE_COLS), dtype=np.int64)
+        ids = np.empty(MAX_IMAGES, dtype=np.int64)
+        stack = np.empty(2 * depth + 4, dtype=np.int64)
+        for blk in range(t, (nleaf + BLOCK - 1) // BLOCK, CHUNKS):
+            for c in range(blk * BLOCK, min(blk * BLOCK + BLOCK, nleaf)):
+                k = first_leaf + leaves[c]
+                nout = collect(box_lo[k], box_hi[k], 2.0 * hreach[k], True, image_radius, depth,
+                               start, end, box_lo, box_hi, hreach, kind, lo, hi, signs, offsets,
+                               out, ids, stack)
+                while nout < 0:
+                    out = np.empty((2 * out.shape[0], SLICE_COLS), dtype=np.int64)
+                    nout = collect(box_lo[k], box_hi[k], 2.0 * hreach[k], True, image_radius,
+                                   depth, start, end, box_lo, box_hi, hreach, kind, lo, hi,
+                                   signs, offsets, out, ids, stack)
+                counts[c + 1] = nout
+                if nout <= LEAF_SLICES:
+                    buffer[c, :nout] = out[:nout]
     slice_offsets = np.cumsum(counts)
     slices = np.empty((slice_offsets[nleaf], SLICE_COLS), dtype=np.int32)
     for c in prange(nleaf):
