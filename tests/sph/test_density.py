@@ -1,4 +1,6 @@
 """Density by summation (eq 2.5), h consistent with it (eq 2.7), div v and neighbour counts."""
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -70,3 +72,22 @@ def test_reflective_walls_complete_the_density():
     sim = evaluated(lattice(12), Box(("reflective",) * 3, (0, 0, 0), (1, 1, 1)),
                     h_tolerance=1e-8)
     assert np.allclose(sim.rho, sim.rho.mean(), rtol=1e-7)
+
+
+def test_h_solve_from_a_flat_start_converges():
+    """Where f(h) is nearly flat at the starting h, an unlimited Newton step lands near h = 0
+    and 60 iterations do not climb back (status FAILED before the steps were limited); with
+    the factor-2 limit the solve converges, and to a root of eq 2.7 with the summed density."""
+    from galsph.sph.density import OK, _solve_h
+    from galsph.sph.kernel import kernel_array
+
+    data = np.loadtxt(Path(__file__).parent / "data" / "h_plateau_separations.txt")
+    h0, r = data[0], data[1:]
+    n = r.size
+    h, rho, _, nn, status = _solve_h(1.0, h0, np.inf, n, r, np.ones(n), np.zeros(n), 3, 1.2,
+                                     1e-3)
+    assert status == OK
+    rho_sum = kernel_array(np.concatenate([[0.0], r]), h, 3).sum()
+    assert rho == pytest.approx(rho_sum, rel=1e-4)
+    assert rho == pytest.approx((1.2 / h) ** 3, rel=1e-12)
+    assert nn == np.count_nonzero(r < 2.0 * h)

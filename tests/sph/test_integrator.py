@@ -151,3 +151,33 @@ def test_guard_collapsing_h():
     sim = small_shock(h_min=0.29)  # h starts at 0.3 and falls in the shock
     with pytest.raises(SimulationError, match="collapsed below the floor h_min"):
         sim.advance_to(0.2)
+
+
+@pytest.mark.parametrize("scheme", ["asph", "axsph"])
+def test_results_independent_of_thread_count(scheme):
+    """Clumpy gas on block steps, with variable viscosity (and XSPH): 1 and 2 threads give
+    every per-particle array bit for bit (each particle's sums are taken by one thread in a
+    fixed order, whatever the thread count)."""
+    import numba
+
+    if numba.config.NUMBA_NUM_THREADS < 2:
+        pytest.skip("needs a numba pool of at least 2 threads")
+    rng = np.random.default_rng(7)
+    x = clumpy(3000)
+    v = rng.normal(scale=0.3, size=x.shape)
+    runs = []
+    before = numba.get_num_threads()
+    try:
+        for threads in (1, 2):
+            numba.set_num_threads(threads)
+            sim = Simulation(x, v, np.full(x.shape[0], 1.0 / x.shape[0]),
+                             SPHParameters(scheme=scheme, integrator="leapfrog", dt_max=0.02),
+                             box=periodic_box(), cs=1.0)
+            sim.advance_to(0.04)
+            runs.append(sim)
+    finally:
+        numba.set_num_threads(before)
+    assert runs[0].n_evaluations == runs[1].n_evaluations > 2
+    assert np.unique(runs[0].bin).size > 1  # block steps in use
+    for name in PER_PARTICLE:
+        assert np.array_equal(getattr(runs[0], name), getattr(runs[1], name)), name

@@ -17,9 +17,9 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from .kernel import SUM_FASTMATH, dw_q, sigma, w_q
-from .neighbours import (BLOCK, CHUNKS, candidate_count, collect_grow, compact, fill_candidates,
-                         leaf_buffer)
+from .kernel import dw_q, sigma, w_q
+from .neighbours import (BLOCK, CHUNKS, active_bounds, candidate_count, collect_grow, compact,
+                         fill_candidates, leaf_buffer)
 
 # h may grow by this factor over its predicted value without a new neighbour walk
 SLACK = 1.1
@@ -64,10 +64,15 @@ def _prepare(x, v, m, i, n, sel, buf, pj, r2, fr, fm, fdvdx):
         fdvdx[q] = acc / r if r > 0.0 else 0.0
 
 
-@njit(cache=True, error_model="numpy", fastmath=SUM_FASTMATH)
+@njit(cache=True, error_model="numpy")
 def _solve_h(mi, h, rlim, n, fr, fm, fdvdx, ndim, hfact, tol):
     """Newton-bisection solution of rho(h) = m (hfact/h)^d over a filtered candidate list
     (separations fr, masses fm, (v_j - v_i).(r_i - r_j)/r in fdvdx).
+
+    A Newton step that leaves the bracket or changes h by more than a factor 2 is replaced by
+    bisection (or by 1.5 h while there is no upper bound): where f(h) is nearly flat, an
+    unlimited step can land at h ~ 1e-8 of the root, from which the self term alone climbs
+    back by only 4/3 per iteration.
 
     Converged when a Newton step changes h by less than `tol` h; the density is then
     m (hfact/h)^d at the new h, which equals the summation (eq 2.5) to O(tol^2).  Returns
@@ -107,7 +112,7 @@ def _solve_h(mi, h, rlim, n, fr, fm, fdvdx, ndim, hfact, tol):
             hhi = h
         fp = drho + ndim * rho_h * hinv
         hn = h - f / fp if fp > 0.0 else np.nan
-        if not (hn > hlo and hn < hhi):
+        if not (hn > max(hlo, 0.5 * h) and hn < min(hhi, 2.0 * h)):
             hn = 0.5 * (hlo + hhi) if hhi < np.inf else 1.5 * h
         if abs(hn - h) <= tol * h:
             return hn, mi * (hfact / hn) ** ndim, dv / rho_s, nn, OK
@@ -132,8 +137,8 @@ def _solve_buffers(size):
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
-def density_pass(leaves, active, slice_offsets, slices, depth, start, end, box_lo, box_hi, x, v,
-                 m, h, rho, divv, nneigh, status, signs, offsets, ndim, hfact, tol):
+def density_pass(leaves, active, slice_offsets, slices, depth, start, end, x, v, m, h, rho, divv,
+                 nneigh, status, signs, offsets, ndim, hfact, tol):
     """Update h, rho, div v and neighbour counts of the active particles of the listed leaves.
 
     `h` holds the predicted smoothing lengths on entry (the Newton starting guesses); the
@@ -145,6 +150,8 @@ def density_pass(leaves, active, slice_offsets, slices, depth, start, end, box_l
     for t in prange(CHUNKS):
         buf, pj, pm, r2, keep, sel = leaf_buffer(256)
         fr, fm, fdvdx = _solve_buffers(256)
+        qlo = np.empty(3)
+        qhi = np.empty(3)
         for blk in range(t, (nleaf + BLOCK - 1) // BLOCK, CHUNKS):
             for c in range(blk * BLOCK, min(blk * BLOCK + BLOCK, nleaf)):
                 k = first_leaf + leaves[c]
@@ -154,11 +161,9 @@ def density_pass(leaves, active, slice_offsets, slices, depth, start, end, box_l
                 if tot > pj.shape[0]:
                     buf, pj, pm, r2, keep, sel = leaf_buffer(2 * tot)
                     fr, fm, fdvdx = _solve_buffers(2 * tot)
-                hleaf = 0.0
-                for i in range(start[k], end[k]):
-                    hleaf = max(hleaf, h[i])
-                nb, own = fill_candidates(slices, s0, s1, start, end, k, box_lo[k], box_hi[k],
-                                          hleaf, SLACK, x, h, v, signs, offsets, buf, pj, pm)
+                hleaf = active_bounds(start[k], end[k], active, x, h, qlo, qhi)
+                nb, own = fill_candidates(slices, s0, s1, start, end, k, qlo, qhi, hleaf, SLACK,
+                                          x, h, v, signs, offsets, buf, pj, pm)
                 rwalk = 2.0 * SLACK * hleaf
                 for i in range(start[k], end[k]):
                     if not active[i]:

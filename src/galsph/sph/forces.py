@@ -17,8 +17,9 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from .kernel import SUM_FASTMATH, dw_q, w_q
-from .neighbours import BLOCK, CHUNKS, candidate_count, compact, fill_candidates, leaf_buffer
+from .kernel import dw_q, w_q
+from .neighbours import (BLOCK, CHUNKS, active_bounds, candidate_count, compact, fill_candidates,
+                         leaf_buffer)
 from .viscosity import pair_viscosity
 
 # pairs gathered and evaluated together by one vectorised loop (`_pair_block`)
@@ -65,10 +66,10 @@ def _force_set(xi0, xi1, xi2, h_i, n, buf, r2, keep, sel):
     return compact(n, keep, sel)
 
 
-@njit(cache=True, error_model="numpy", parallel=True, fastmath=SUM_FASTMATH)
-def force_pass(leaves, active, slice_offsets, slices, depth, start, end, box_lo, box_hi, x, v, m,
-               h, hinv, wnorm, gnorm, rho, c, p_over_rho2, alpha, beta_fixed, bins, signs,
-               offsets, epsilon, acc, dudt, xsph, mu_max, neighbour_bin):
+@njit(cache=True, error_model="numpy", parallel=True)
+def force_pass(leaves, active, slice_offsets, slices, depth, start, end, x, v, m, h, hinv, wnorm,
+               gnorm, rho, c, p_over_rho2, alpha, beta_fixed, bins, signs, offsets, epsilon, acc,
+               dudt, xsph, mu_max, neighbour_bin):
     """Accelerations, du/dt and XSPH corrections (epsilon * sum) of the active particles.
 
     The candidate leaves must be complete to 2 max(h_i, h_j).  Also returns, per particle, the
@@ -83,6 +84,8 @@ def force_pass(leaves, active, slice_offsets, slices, depth, start, end, box_lo,
         buf, pj, pm, r2, keep, sel = leaf_buffer(256)
         P = np.empty((16, PAIR_BLOCK))
         out = np.empty((4, PAIR_BLOCK))
+        qlo = np.empty(3)
+        qhi = np.empty(3)
         for blk in range(t, (nleaf + BLOCK - 1) // BLOCK, CHUNKS):
             for c_ in range(blk * BLOCK, min(blk * BLOCK + BLOCK, nleaf)):
                 k = first_leaf + leaves[c_]
@@ -91,11 +94,9 @@ def force_pass(leaves, active, slice_offsets, slices, depth, start, end, box_lo,
                 tot = candidate_count(slices, s0, s1, start, end)
                 if tot > pj.shape[0]:
                     buf, pj, pm, r2, keep, sel = leaf_buffer(2 * tot)
-                hleaf = 0.0
-                for i in range(start[k], end[k]):
-                    hleaf = max(hleaf, h[i])
-                nb, _ = fill_candidates(slices, s0, s1, start, end, k, box_lo[k], box_hi[k],
-                                        hleaf, 1.0, x, h, v, signs, offsets, buf, pj, pm)
+                hleaf = active_bounds(start[k], end[k], active, x, h, qlo, qhi)
+                nb, _ = fill_candidates(slices, s0, s1, start, end, k, qlo, qhi, hleaf, 1.0, x,
+                                        h, v, signs, offsets, buf, pj, pm)
                 for i in range(start[k], end[k]):
                     if active[i]:
                         _particle_forces(i, nb, buf, pj, r2, keep, sel, P, out, x, v, m, h, hinv,
@@ -103,7 +104,7 @@ def force_pass(leaves, active, slice_offsets, slices, depth, start, end, box_lo,
                                          bins, epsilon, acc, dudt, xsph, mu_max, neighbour_bin)
 
 
-@njit(cache=True, error_model="numpy", fastmath=SUM_FASTMATH)
+@njit(cache=True, error_model="numpy")
 def _pair_block(nq, P, out, hi_, hinv_i, gn_i, wn_i, ci, rhoi, pri, ali, beta_fixed, xs_on):
     """pair_terms of nq gathered pairs (P rows: d, r^2, dv, then h, hinv, gnorm, wnorm, c, rho,
     P/rho^2, alpha, m of j) into out rows (f, heat, wbar, mu): one vectorised loop."""

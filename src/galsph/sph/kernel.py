@@ -13,11 +13,6 @@ import numpy as np
 from numba import njit, prange
 
 SUPPORT = 2.0  # kernel radius in units of h
-# fastmath flags of the neighbour sums: reassociation lets LLVM reorder and vectorise them and
-# contraction fuses multiply-adds, so a sum differs from its written order at round-off level
-# (the same for any thread count: each particle's sum is still taken by one thread, in one
-# compiled order).  NaN and infinity keep their meaning, so the engine's guards still see them.
-SUM_FASTMATH = {"reassoc", "nsz", "contract"}
 
 
 @njit(cache=True, error_model="numpy", inline="always")

@@ -216,7 +216,7 @@ def fill_candidates(slices, s0, s1, start, end, own, qlo, qhi, hq, slack, x, h, 
     the image applied); the passes read the rest of a neighbour's data through pj.
 
     Returns the count and the buffer position of the first particle of leaf `own` (seen
-    directly; -1 if absent), whose particles, all inside the box, are all kept.
+    directly; -1 if absent), whose particles are all kept, in order, active or not.
     """
     b = U(0)
     own_first = -1
@@ -224,7 +224,8 @@ def fill_candidates(slices, s0, s1, start, end, own, qlo, qhi, hq, slack, x, h, 
     for r in range(s0, s1):
         k = slices[r, 0]
         m = slices[r, 1]
-        if k == own and m == 0:
+        whole = k == own and m == 0
+        if whole:
             own_first = np.int64(b)
         s_0, s_1, s_2 = signs[m, 0], signs[m, 1], signs[m, 2]
         o0, o1, o2 = offsets[m, 0], offsets[m, 1], offsets[m, 2]
@@ -237,7 +238,7 @@ def fill_candidates(slices, s0, s1, start, end, own, qlo, qhi, hq, slack, x, h, 
             g2 = max(max(qlo[2] - p2, p2 - qhi[2]), 0.0)
             hj = h[j]
             lim = reach * max(hq, hj)
-            if g0 * g0 + g1 * g1 + g2 * g2 >= lim * lim * REACH_MARGIN:
+            if g0 * g0 + g1 * g1 + g2 * g2 >= lim * lim * REACH_MARGIN and not whole:
                 continue
             buf[0, b] = p0
             buf[1, b] = p1
@@ -250,6 +251,24 @@ def fill_candidates(slices, s0, s1, start, end, own, qlo, qhi, hq, slack, x, h, 
             pm[b] = m
             b += U(1)
     return np.int64(b), own_first
+
+
+@njit(cache=True, error_model="numpy")
+def active_bounds(s, e, active, x, h, qlo, qhi):
+    """Bounding box of the active particles among s..e-1 into qlo, qhi; returns their largest
+    h (0 if none is active).  The candidates a leaf needs are those that can reach its active
+    particles: with individual timesteps most of a leaf is usually asleep."""
+    hq = 0.0
+    for a in range(3):
+        qlo[a] = np.inf
+        qhi[a] = -np.inf
+    for i in range(s, e):
+        if active[i]:
+            hq = max(hq, h[i])
+            for a in range(3):
+                qlo[a] = min(qlo[a], x[i, a])
+                qhi[a] = max(qhi[a], x[i, a])
+    return hq
 
 
 @njit(cache=True, error_model="numpy", inline="always")

@@ -75,7 +75,7 @@ class SPHParameters:
     max_bin: int = 20
     limiter_levels: int = 2
     rebuild_growth: float = 0.25
-    leaf_size: int = 16
+    leaf_size: int = 32
     h_min: float | None = None
 
     def __post_init__(self):
