@@ -3,6 +3,9 @@
     python -m galsph.bench --case {uniform,clumped} --n N --threads T --out FILE.csv
     python -m galsph.bench --grid --out FILE.csv      # the standard set, one process per row
     python -m galsph.bench --disk --n N --temperature T --threads T --out FILE.csv
+    python -m galsph.bench --baseline REV [--rounds R] (--case ... | --disk ... | --grid) --out F
+    python -m galsph.bench --scaling [--baseline REV] [--max-n N] [--cases uniform,disk] --out F
+    python -m galsph.bench --scaling --plot-only --out FILE.csv   # redraw FILE.png from FILE.csv
 
 One "particle update" is one density and one force evaluation of one particle.  Each row times
 `--repeats` evaluations of every particle (global timestep) after a warm-up evaluation, so numba
@@ -21,14 +24,37 @@ spiral potential, 3D initial conditions at temperature T (`galsph settle`, `gals
 `--warm-myr` start (default 10 Myr, so the spiral shocks have formed) and then `--myr` timed
 Myr (default 10): wall time per simulated Myr, the time of each pass, the particle updates per
 particle per Myr and the occupancy of the timestep bins.
+
+The plain commands append one row to FILE.  The side-by-side and scaling commands below write FILE
+whole (atomically: `FILE.partial` while they run, renamed when every row is in, so a killed run
+never looks complete), with the leading columns `revision` ("baseline" or "current"), `commit`
+(the commit that ran; for current, the working tree's, "-dirty" if it has changes) and `round`.
+
+`--baseline REV` times the same case(s) with the engine at git revision REV (a sha, a tag, HEAD~3)
+beside the working tree.  REV's committed `src/` is exported once with `git archive` into
+`$GALSPH_BENCH_CACHE/<sha>/src` (default `~/.cache/galsph/bench`), and its own bench.py runs from
+there (PYTHONPATH), so the options passed are the ones every bench.py has had.  Every row runs in
+a fresh process; rounds alternate baseline, current, baseline, ... so that drifts of the
+machine's speed fall on both.  It prints the median updates_per_s (s_per_myr for --disk) of each
+revision and the median over rounds of the speed-up current/baseline.  The baseline rows'
+`git_commit` is REV's sha (an export is no checkout, so its own bench.py cannot tell).
+
+`--scaling` times microseconds per particle update against N (SCALING below, 1 and 2 threads;
+the disk's updates are those of its individual timesteps), for both revisions with --baseline,
+`--max-n` capping N, and draws FILE.png beside the CSV: log-log, one panel per case, one line per
+revision and thread count.
 """
 import argparse
 import csv
 import os
 import platform
 import resource
+import shlex
+import shutil
 import subprocess
 import sys
+import tarfile
+import tempfile
 import time
 from pathlib import Path
 
@@ -45,6 +71,14 @@ DISK_COLUMNS = ("n", "temperature", "threads", "integrator", "warm_myr", "myr", 
 GRID = [("uniform", 10_000, 1), ("uniform", 10_000, 2), ("uniform", 100_000, 1),
         ("uniform", 100_000, 2), ("uniform", 1_000_000, 1), ("uniform", 1_000_000, 2),
         ("clumped", 100_000, 1), ("clumped", 100_000, 2)]
+SCALING = {"uniform": (10_000, 30_000, 100_000, 300_000, 1_000_000, 2_000_000),
+           "clumped": (10_000, 100_000, 1_000_000),
+           "disk": (10_000, 30_000, 100_000, 300_000)}
+SCALING_THREADS = (1, 2)
+SIDE_COLUMNS = ("revision", "commit", "round")
+SCALING_COLUMNS = SIDE_COLUMNS + ("case", "n", "threads", "us_per_update") + tuple(
+    dict.fromkeys(c for c in COLUMNS + DISK_COLUMNS if c not in ("case", "n", "threads")))
+CACHE_ENV = "GALSPH_BENCH_CACHE"
 
 
 def make_particles(case, n, seed=1):
@@ -173,9 +207,194 @@ def append_row(path, row, columns=COLUMNS):
         writer.writerow(row)
 
 
+class _Parser(argparse.ArgumentParser):
+    """Errors are one line on stderr and exit status 2."""
+
+    def error(self, message):
+        self.exit(2, f"error: {message}\n")
+
+
+def _git(*args, **options):
+    return subprocess.run(["git", *args], cwd=Path(__file__).resolve().parent,
+                          capture_output=True, **options)
+
+
+def resolve_revision(rev):
+    """The full sha of git revision `rev` in the checkout that holds this package."""
+    from .errors import InputError
+
+    try:
+        out = _git("rev-parse", "--verify", "--quiet", f"{rev}^{{commit}}", text=True)
+    except OSError as exc:
+        raise InputError(f"--baseline {rev}: cannot run git ({exc})") from None
+    if rev.startswith("-") or out.returncode != 0:
+        raise InputError(f"--baseline {rev!r}: not a commit of the galsph checkout at "
+                         f"{Path(__file__).resolve().parent}")
+    return out.stdout.strip()
+
+
+def bench_cache():
+    """Where exported revisions live: $GALSPH_BENCH_CACHE or ~/.cache/galsph/bench."""
+    return Path(os.environ.get(CACHE_ENV) or Path.home() / ".cache" / "galsph" / "bench")
+
+
+def export_revision(sha):
+    """The `src` folder of commit `sha`, exported once with git archive into the cache (to a
+    temporary folder, then renamed, so a half-written export is never reused)."""
+    from .errors import InputError
+
+    target = bench_cache() / sha
+    if (target / "src" / "galsph").is_dir():
+        return target / "src"
+    target.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{sha}.", dir=target.parent))
+    try:
+        top = _git("rev-parse", "--show-toplevel", text=True, check=True).stdout.strip()
+        archive = subprocess.run(["git", "archive", "--format=tar", sha, "src"], cwd=top,
+                                 capture_output=True)
+        if archive.returncode != 0:
+            raise InputError(f"--baseline {sha}: git archive failed: "
+                             f"{archive.stderr.decode().strip()}")
+        (tmp / "archive.tar").write_bytes(archive.stdout)
+        with tarfile.open(tmp / "archive.tar") as tar:
+            tar.extractall(tmp, filter="data")
+        (tmp / "archive.tar").unlink()
+        if not (tmp / "src" / "galsph" / "bench.py").is_file():
+            raise InputError(f"--baseline {sha}: that revision has no src/galsph/bench.py")
+        try:
+            os.replace(tmp, target)
+        except OSError:  # another process exported it first
+            if not (target / "src" / "galsph").is_dir():
+                raise
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return target / "src"
+
+
+def row_options(spec, args):
+    """The bench.py options of one row; only those that every revision's bench.py accepts."""
+    case, n, threads = spec
+    if case == "disk":
+        extra = ["--integrator", args.integrator] if args.integrator != "leapfrog" else []
+        return ["--disk", "--n", str(n), "--temperature", str(args.temperature), "--threads",
+                str(threads), "--warm-myr", str(args.warm_myr), "--myr", str(args.myr), *extra]
+    return ["--case", case, "--n", str(n), "--threads", str(threads),
+            "--repeats", str(args.repeats)]
+
+
+def run_row(revision, options):
+    """Run `python -m galsph.bench OPTIONS` of one revision in a fresh process; its row."""
+    from .io import read_csv
+
+    label, commit, src = revision
+    with tempfile.TemporaryDirectory(prefix="galsph-bench-") as tmp:
+        out = Path(tmp) / "row.csv"
+        path = os.pathsep.join(filter(None, [str(src), os.environ.get("PYTHONPATH")]))
+        threads = options[options.index("--threads") + 1]
+        env = dict(os.environ, PYTHONPATH=path, NUMBA_NUM_THREADS=threads)
+        cmd = [sys.executable, "-m", "galsph.bench", *options, "--out", str(out)]
+        print(f"{label} {commit[:12]}: {shlex.join(cmd[1:-2])}", flush=True)
+        # cwd: a folder without a galsph package, so that PYTHONPATH decides which one runs
+        done = subprocess.run(cmd, env=env, cwd=tmp)
+        if done.returncode != 0:
+            raise RuntimeError(f"{label} ({commit}) failed with status {done.returncode}: "
+                               f"{shlex.join(cmd[1:-2])}")
+        row = read_csv(out).iloc[-1].to_dict()
+    if label == "baseline":
+        row["git_commit"] = commit
+    return row
+
+
+def revisions(baseline):
+    """(label, commit, src folder) of the baseline revision (if any) and the working tree."""
+    from .io import git_commit
+
+    current = ("current", git_commit(), Path(__file__).resolve().parents[1])
+    if baseline is None:
+        return [current]
+    sha = resolve_revision(baseline)
+    return [("baseline", sha, export_revision(sha)), current]
+
+
+def run_rows(specs, revs, rounds, args, out, columns):
+    """Every spec for `rounds` rounds of each revision, alternating; written to `out`.partial
+    after each row and renamed to `out` at the end.  Returns the table."""
+    import pandas as pd
+
+    from .io import write_csv
+
+    out = Path(out)
+    partial = out.with_name(out.name + ".partial")
+    rows = []
+    total = len(specs) * rounds * len(revs)
+    for spec in specs:
+        for rnd in range(1, rounds + 1):
+            for rev in revs:
+                print(f"[{len(rows) + 1}/{total}] ", end="", flush=True)
+                row = run_row(rev, row_options(spec, args))
+                if spec[0] == "disk" and "case" in columns:
+                    row["case"] = "disk"
+                if "us_per_update" in columns:
+                    row["us_per_update"] = 1e6 / row["updates_per_s"]
+                rows.append({"revision": rev[0], "commit": rev[1], "round": rnd, **row})
+                write_csv(pd.DataFrame(rows).reindex(columns=list(columns)), partial)
+    os.replace(partial, out)
+    return pd.DataFrame(rows).reindex(columns=list(columns))
+
+
+def summarise(table, keys, metric):
+    """Print, per row of the grid, each revision's median `metric` and the median over rounds
+    of the speed-up current/baseline (s_per_myr: baseline/current)."""
+    for key, group in table.groupby(list(keys), sort=False):
+        by_rev = group.pivot_table(index="round", columns="revision", values=metric)
+        medians = ", ".join(f"{rev} {by_rev[rev].median():.4g}" for rev in group.revision.unique())
+        line = " ".join(f"{k}={v}" for k, v in zip(keys, key)) + f": median {metric} {medians}"
+        if {"baseline", "current"} <= set(by_rev):
+            ratio = by_rev.current / by_rev.baseline
+            if metric == "s_per_myr":
+                ratio = 1.0 / ratio
+            line += f"; speed-up current/baseline {ratio.median():.3f}x (median of {len(ratio)})"
+        print(line, flush=True)
+
+
+def scaling_specs(cases, max_n):
+    """The (case, n, threads) of the scaling grid, N capped at max_n."""
+    return [(case, n, threads) for case in cases
+            for n in dict.fromkeys(min(n, max_n or n) for n in SCALING[case])
+            for threads in SCALING_THREADS]
+
+
+def plot_scaling(table, path):
+    """Log-log microseconds per particle update against N: one panel per case, one line per
+    (revision, threads), medians over rounds."""
+    from .plots.common import pyplot, save_png
+
+    plt = pyplot()
+    cases = [c for c in SCALING if c in set(table.case)]
+    fig, axes = plt.subplots(1, len(cases), figsize=(4.2 * len(cases), 3.6), squeeze=False,
+                             sharey=True)
+    median = table.groupby(["case", "revision", "threads", "n"]).us_per_update.median()
+    for ax, case in zip(axes[0], cases):
+        for (rev, threads), line in median[case].groupby(level=[0, 1]):
+            ax.plot(line.index.get_level_values("n"), line.values,
+                    "o--" if rev == "baseline" else "o-", color=f"C{int(threads) - 1}",
+                    label=f"{rev}, {threads} thread{'s' if threads > 1 else ''}")
+        ax.set(xscale="log", yscale="log", xlabel="N (particles)", title=case)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+    axes[0][0].set_ylabel("time per particle update (µs)")
+    commits = ", ".join(f"{r} {c[:12]}" for r, c in table.groupby("revision").commit.first()
+                        .items())
+    fig.suptitle(f"galsph engine scaling ({commits})", fontsize=9)
+    fig.tight_layout()
+    save_png(fig, path, "galsph engine scaling", "Microseconds per particle update (one "
+             "density and one force evaluation) against N, per case, revision and thread "
+             f"count, medians over rounds; {commits}; CPU {table.cpu.iloc[0]}.")
+
+
 def main(argv=None):
-    parser = argparse.ArgumentParser(prog="python -m galsph.bench", description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = _Parser(prog="python -m galsph.bench", description=__doc__,
+                     formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--case", choices=CASES, default="uniform")
     parser.add_argument("--n", type=int, default=100_000, help="particle number (approximate)")
     parser.add_argument("--threads", type=int, default=1)
@@ -188,12 +407,67 @@ def main(argv=None):
     parser.add_argument("--integrator", choices=("leapfrog", "rk2"), default="leapfrog")
     parser.add_argument("--warm-myr", type=float, default=10.0, help="untimed start (Myr)")
     parser.add_argument("--myr", type=float, default=10.0, help="timed disk run (Myr)")
-    parser.add_argument("--out", required=True, help="CSV file to append rows to")
+    parser.add_argument("--out", required=True,
+                        help="CSV file to append rows to (--baseline, --scaling: to write)")
+    parser.add_argument("--baseline", metavar="REV",
+                        help="also time the engine at git revision REV, side by side")
+    parser.add_argument("--rounds", type=int,
+                        help="rounds of each row and revision (default 3; --scaling: 1)")
+    parser.add_argument("--scaling", action="store_true",
+                        help="time per particle update against N; draws the .png beside --out")
+    parser.add_argument("--cases", default=",".join(SCALING),
+                        help="--scaling: comma-separated cases (default: all)")
+    parser.add_argument("--max-n", type=int, help="--scaling: cap N at this")
+    parser.add_argument("--plot-only", action="store_true",
+                        help="--scaling: redraw the .png from an existing --out CSV")
     args = parser.parse_args(argv)
-    if args.n < 100:
-        parser.error(f"--n {args.n}: use at least 100 particles")
-    if args.threads < 1 or args.repeats < 1:
-        parser.error("--threads and --repeats must be >= 1")
+    if args.n < 100 or (args.max_n is not None and args.max_n < 100):
+        parser.error(f"--n/--max-n {min(args.n, args.max_n or args.n)}: use at least 100 "
+                     "particles")
+    if args.threads < 1 or args.repeats < 1 or (args.rounds is not None and args.rounds < 1):
+        parser.error("--threads, --repeats and --rounds must be >= 1")
+    if not (args.temperature > 0 and args.myr > 0 and args.warm_myr >= 0):
+        parser.error("--temperature and --myr must be > 0, --warm-myr >= 0")
+    if sum((args.grid, args.disk, args.scaling)) > 1:
+        parser.error("choose one of --grid, --disk and --scaling")
+    if args.rounds is not None and not (args.baseline or args.scaling):
+        parser.error("--rounds needs --baseline or --scaling")
+    cases = args.cases.split(",")
+    if not set(cases) <= set(SCALING):
+        parser.error(f"--cases {args.cases}: choose from {', '.join(SCALING)}")
+    out = Path(args.out)
+    if args.scaling and args.plot_only:
+        from .io import read_csv
+
+        if not out.is_file():
+            parser.error(f"--out {out}: no such CSV to plot")
+        plot_scaling(read_csv(out), out.with_suffix(".png"))
+        print(f"wrote {out.with_suffix('.png')}")
+        return 0
+    if args.scaling or args.baseline:
+        from .errors import InputError
+
+        try:
+            revs = revisions(args.baseline)
+        except InputError as err:
+            parser.error(str(err))
+        if args.scaling:
+            specs = scaling_specs(cases, args.max_n)
+            table = run_rows(specs, revs, args.rounds or 1, args, out, SCALING_COLUMNS)
+            plot_scaling(table, out.with_suffix(".png"))
+            summarise(table, ("case", "n", "threads"), "us_per_update")
+            print(f"wrote {out} and {out.with_suffix('.png')}")
+            return 0
+        if args.disk:
+            specs, columns, keys = [("disk", args.n, args.threads)], DISK_COLUMNS, (
+                "n", "temperature", "threads")
+        else:
+            specs = GRID if args.grid else [(args.case, args.n, args.threads)]
+            columns, keys = COLUMNS, ("case", "n", "threads")
+        table = run_rows(specs, revs, args.rounds or 3, args, out, SIDE_COLUMNS + columns)
+        summarise(table, keys, "s_per_myr" if args.disk else "updates_per_s")
+        print(f"wrote {out}")
+        return 0
     if args.grid:
         for case, n, threads in GRID:
             cmd = [sys.executable, "-m", "galsph.bench", "--case", case, "--n", str(n),
@@ -202,8 +476,6 @@ def main(argv=None):
             subprocess.run(cmd, check=True, env=dict(os.environ))
         return 0
     if args.disk:
-        if not (args.temperature > 0 and args.myr > 0 and args.warm_myr >= 0):
-            parser.error("--temperature and --myr must be > 0, --warm-myr >= 0")
         row = run_disk_case(args.n, args.temperature, args.threads, args.integrator,
                             args.warm_myr, args.myr)
         append_row(args.out, row, DISK_COLUMNS)

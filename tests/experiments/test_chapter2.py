@@ -83,8 +83,10 @@ def test_larger_source_term_cuts_penetration(offset_runs):
 
 @pytest.mark.parametrize("integrator", ["rk2", "leapfrog"])
 def test_default_courant_factor_is_stable_with_margin(integrator):
-    """Mach 20 with the force criterion off: C = 0.3 (default) and 0.6 complete, C = 8 trips
-    the engine's timestep guard, and the run is recorded rather than lost."""
+    """Mach 20 with the force criterion off: C = 0.3 (default) and 0.6 complete, C = 8 blows
+    up and trips a guard (the timestep floor or, with leapfrog, first the h-too-large guard:
+    which one sees the blow-up first is decided at round-off), and the run is recorded rather
+    than lost."""
     def status(courant):
         snap, hist = run_shocktube_history("sph", "unaligned", "isothermal", 10.0, RES, 0.1,
                                            samples=4, half_length="auto",
@@ -95,7 +97,9 @@ def test_default_courant_factor_is_stable_with_margin(integrator):
 
     assert status(0.3)["status"] == status(0.6)["status"] == "completed"
     bad = status(8.0)
-    assert bad["status"] == "guard" and "timestep below the floor" in bad["guard_message"]
+    assert bad["status"] == "guard"
+    assert ("timestep below the floor" in bad["guard_message"]
+            or "too large for the periodic box" in bad["guard_message"])
     assert 0.0 < bad["guard_time"] < 0.1
 
 
