@@ -84,8 +84,8 @@ def test_h_solve_from_a_flat_start_converges():
     data = np.loadtxt(Path(__file__).parent / "data" / "h_plateau_separations.txt")
     h0, r = data[0], data[1:]
     n = r.size
-    h, rho, _, nn, status = _solve_h(1.0, h0, np.inf, n, r, np.ones(n), np.zeros(n), 3, 1.2,
-                                     1e-3)
+    h, rho, _, nn, status = _solve_h(1.0, h0, np.inf, n, r, np.ones(n), np.zeros(n),
+                                     np.empty((3, n)), 3, 1.2, 1e-3)
     assert status == OK
     rho_sum = kernel_array(np.concatenate([[0.0], r]), h, 3).sum()
     assert rho == pytest.approx(rho_sum, rel=1e-4)

@@ -65,45 +65,54 @@ def _prepare(x, v, m, i, n, sel, buf, pj, r2, fr, fm, fdvdx):
 
 
 @njit(cache=True, error_model="numpy")
-def _solve_h(mi, h, rlim, n, fr, fm, fdvdx, ndim, hfact, tol):
+def _solve_h(mi, h, rlim, n, fr, fm, fdvdx, terms, ndim, hfact, tol):
     """Newton-bisection solution of rho(h) = m (hfact/h)^d over a filtered candidate list
-    (separations fr, masses fm, (v_j - v_i).(r_i - r_j)/r in fdvdx).
+    (separations fr, masses fm, (v_j - v_i).(r_i - r_j)/r in fdvdx; `terms` is (3, >= n)
+    scratch).
 
     A Newton step that leaves the bracket or changes h by more than a factor 2 is replaced by
     bisection (or by 1.5 h while there is no upper bound): where f(h) is nearly flat, an
     unlimited step can land at h ~ 1e-8 of the root, from which the self term alone climbs
     back by only 4/3 per iteration.
 
-    Converged when a Newton step changes h by less than `tol` h; the density is then
-    m (hfact/h)^d at the new h, which equals the summation (eq 2.5) to O(tol^2).  Returns
-    (h, rho, div v, neighbour count, status); status NEED_WIDER means the support 2h would pass
-    `rlim`, the radius the candidate list is complete to.
+    Each iteration first evaluates every candidate's terms (one branch-free loop that LLVM
+    vectorises; candidates beyond 2h contribute exact zeros, as w(q) = w'(q) = 0 for q >= 2),
+    then sums them in candidate order.  Converged when a Newton step changes h by less than
+    `tol` h; the density is then m (hfact/h)^d at the new h, which equals the summation
+    (eq 2.5) to O(tol^2).  Returns (h, rho, div v, neighbour count, status); status NEED_WIDER
+    means the support 2h would pass `rlim`, the radius the candidate list is complete to.
     """
     hlo = 0.0
     hhi = np.inf
     norm = sigma(ndim)
+    tw = terms[0]
+    tdr = terms[1]
+    tdv = terms[2]
     for _ in range(MAX_ITERATIONS):
         if 2.0 * h > rlim:
             return h, 0.0, 0.0, 0, NEED_WIDER
         hinv = 1.0 / h
         wnorm = norm * hinv ** ndim
         gnorm = wnorm * hinv
+        support = 2.0 * h
+        nn = 0
+        for k in range(n):
+            r = fr[k]
+            q = r * hinv
+            mj = fm[k]
+            wq = w_q(q)
+            dwq = dw_q(q)
+            tw[k] = mj * wnorm * wq
+            tdr[k] = mj * gnorm * (ndim * wq + q * dwq)
+            tdv[k] = mj * fdvdx[k] * gnorm * dwq
+            nn += r < support
         rho_s = mi * wnorm
         drho = -ndim * mi * gnorm
         dv = 0.0
-        nn = 0
-        support = 2.0 * h
         for k in range(n):
-            r = fr[k]
-            if r < support:
-                q = r * hinv
-                mj = fm[k]
-                wq = w_q(q)
-                dwq = dw_q(q)
-                rho_s += mj * wnorm * wq
-                drho -= mj * gnorm * (ndim * wq + q * dwq)
-                dv += mj * fdvdx[k] * gnorm * dwq
-                nn += 1
+            rho_s += tw[k]
+            drho -= tdr[k]
+            dv += tdv[k]
         rho_h = mi * (hfact * hinv) ** ndim
         f = rho_s - rho_h
         if f < 0.0:
@@ -132,8 +141,9 @@ def _store(i, h_i, rho_i, divv_i, nneigh_i, status_i, h, rho, divv, nneigh, stat
 
 @njit(cache=True, error_model="numpy")
 def _solve_buffers(size):
-    """Scratch for one particle's density sum: r, m_j and (v_j - v_i).r_ij/r per neighbour."""
-    return np.empty(size), np.empty(size), np.empty(size)
+    """Scratch for one particle's density sum: r, m_j and (v_j - v_i).r_ij/r per neighbour,
+    and the (3, size) terms of `_solve_h`."""
+    return np.empty(size), np.empty(size), np.empty(size), np.empty((3, size))
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
@@ -149,7 +159,7 @@ def density_pass(leaves, active, slice_offsets, slices, depth, start, end, x, v,
     nleaf = leaves.shape[0]
     for t in prange(CHUNKS):
         buf, pj, pm, r2, keep, sel = leaf_buffer(256)
-        fr, fm, fdvdx = _solve_buffers(256)
+        fr, fm, fdvdx, terms = _solve_buffers(256)
         qlo = np.empty(3)
         qhi = np.empty(3)
         for blk in range(t, (nleaf + BLOCK - 1) // BLOCK, CHUNKS):
@@ -160,7 +170,7 @@ def density_pass(leaves, active, slice_offsets, slices, depth, start, end, x, v,
                 tot = candidate_count(slices, s0, s1, start, end)
                 if tot > pj.shape[0]:
                     buf, pj, pm, r2, keep, sel = leaf_buffer(2 * tot)
-                    fr, fm, fdvdx = _solve_buffers(2 * tot)
+                    fr, fm, fdvdx, terms = _solve_buffers(2 * tot)
                 hleaf = active_bounds(start[k], end[k], active, x, h, qlo, qhi)
                 nb, own = fill_candidates(slices, s0, s1, start, end, k, qlo, qhi, hleaf, SLACK,
                                           x, h, v, signs, offsets, buf, pj, pm)
@@ -173,15 +183,15 @@ def density_pass(leaves, active, slice_offsets, slices, depth, start, end, x, v,
                     self_pos = own + i - start[k]
                     n = _gather_set(x, i, reach, self_pos, nb, buf, r2, keep, sel)
                     _prepare(x, v, m, i, n, sel, buf, pj, r2, fr, fm, fdvdx)
-                    hi_, rho_i, dv, nn, st = _solve_h(m[i], h0, reach, n, fr, fm, fdvdx, ndim,
-                                                       hfact, tol)
+                    hi_, rho_i, dv, nn, st = _solve_h(m[i], h0, reach, n, fr, fm, fdvdx, terms,
+                                                       ndim, hfact, tol)
                     if st == NEED_WIDER and reach < rwalk:
                         # h outgrew its own slack: try again with all of the leaf's candidates
                         wide = 2.0 * (rwalk / (2.0 * h0)) * h0
                         n = _gather_set(x, i, wide, self_pos, nb, buf, r2, keep, sel)
                         _prepare(x, v, m, i, n, sel, buf, pj, r2, fr, fm, fdvdx)
                         hi_, rho_i, dv, nn, st = _solve_h(m[i], hi_, rwalk, n, fr, fm, fdvdx,
-                                                           ndim, hfact, tol)
+                                                           terms, ndim, hfact, tol)
                     _store(i, hi_, rho_i, dv, nn, st, h, rho, divv, nneigh, status)
 
 
@@ -199,7 +209,7 @@ def density_wider(idx, margin, x, v, m, h, rho, divv, nneigh, status, depth, sta
                                      box_lo, box_hi, hmax, kind, lo, hi, signs, offsets, 64)
             tot = candidate_count(out, 0, nout, start, end)
             buf, pj, pm, r2, keep, sel = leaf_buffer(tot)
-            fr, fm, fdvdx = _solve_buffers(tot)
+            fr, fm, fdvdx, terms = _solve_buffers(tot)
             nb, _ = fill_candidates(out, 0, nout, start, end, -1, q, q, h0, SLACK, x, h, v, signs,
                                     offsets, buf, pj, pm)
             self_pos = -1
@@ -208,8 +218,8 @@ def density_wider(idx, margin, x, v, m, h, rho, divv, nneigh, status, depth, sta
                     self_pos = b
             n = _gather_set(x, i, reach, self_pos, nb, buf, r2, keep, sel)
             _prepare(x, v, m, i, n, sel, buf, pj, r2, fr, fm, fdvdx)
-            hi_, rho_i, dv, nn, st = _solve_h(m[i], h0, reach, n, fr, fm, fdvdx, ndim, hfact,
-                                               tol)
+            hi_, rho_i, dv, nn, st = _solve_h(m[i], h0, reach, n, fr, fm, fdvdx, terms, ndim,
+                                               hfact, tol)
             _store(i, hi_, rho_i, dv, nn, st, h, rho, divv, nneigh, status)
             if st != NEED_WIDER:
                 break
