@@ -224,12 +224,15 @@ def resolve_revision(rev):
     from .errors import InputError
 
     try:
+        top = _git("rev-parse", "--show-toplevel", text=True)
         out = _git("rev-parse", "--verify", "--quiet", f"{rev}^{{commit}}", text=True)
     except OSError as exc:
         raise InputError(f"--baseline {rev}: cannot run git ({exc})") from None
+    if top.returncode != 0:
+        raise InputError(f"--baseline {rev}: galsph at {Path(__file__).resolve().parent} is "
+                         "not in a git checkout")
     if rev.startswith("-") or out.returncode != 0:
-        raise InputError(f"--baseline {rev!r}: not a commit of the galsph checkout at "
-                         f"{Path(__file__).resolve().parent}")
+        raise InputError(f"--baseline {rev}: not a commit of {top.stdout.strip()}")
     return out.stdout.strip()
 
 
@@ -344,14 +347,15 @@ def run_rows(specs, revs, rounds, args, out, columns):
 
 def summarise(table, keys, metric):
     """Print, per row of the grid, each revision's median `metric` and the median over rounds
-    of the speed-up current/baseline (s_per_myr: baseline/current)."""
+    of the speed-up current/baseline (of times: baseline/current)."""
     for key, group in table.groupby(list(keys), sort=False):
         by_rev = group.pivot_table(index="round", columns="revision", values=metric)
         medians = ", ".join(f"{rev} {by_rev[rev].median():.4g}" for rev in group.revision.unique())
-        line = " ".join(f"{k}={v}" for k, v in zip(keys, key)) + f": median {metric} {medians}"
+        line = ("summary " + " ".join(f"{k}={v}" for k, v in zip(keys, key))
+                + f": median {metric} {medians}")
         if {"baseline", "current"} <= set(by_rev):
             ratio = by_rev.current / by_rev.baseline
-            if metric == "s_per_myr":
+            if metric in ("s_per_myr", "us_per_update"):  # times: less is faster
                 ratio = 1.0 / ratio
             line += f"; speed-up current/baseline {ratio.median():.3f}x (median of {len(ratio)})"
         print(line, flush=True)
@@ -392,6 +396,27 @@ def plot_scaling(table, path):
              f"count, medians over rounds; {commits}; CPU {table.cpu.iloc[0]}.")
 
 
+def _side_by_side(args, cases, revs, out):
+    """--scaling, or --baseline with --case, --disk or --grid: each row in its own process."""
+    if args.scaling:
+        specs = scaling_specs(cases, args.max_n)
+        table = run_rows(specs, revs, args.rounds or 1, args, out, SCALING_COLUMNS)
+        plot_scaling(table, out.with_suffix(".png"))
+        summarise(table, ("case", "n", "threads"), "us_per_update")
+        print(f"wrote {out} and {out.with_suffix('.png')}")
+        return 0
+    if args.disk:
+        specs, columns, keys = [("disk", args.n, args.threads)], DISK_COLUMNS, (
+            "n", "temperature", "threads")
+    else:
+        specs = GRID if args.grid else [(args.case, args.n, args.threads)]
+        columns, keys = COLUMNS, ("case", "n", "threads")
+    table = run_rows(specs, revs, args.rounds or 3, args, out, SIDE_COLUMNS + columns)
+    summarise(table, keys, "s_per_myr" if args.disk else "updates_per_s")
+    print(f"wrote {out}")
+    return 0
+
+
 def main(argv=None):
     parser = _Parser(prog="python -m galsph.bench", description=__doc__,
                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -419,24 +444,27 @@ def main(argv=None):
                         help="--scaling: comma-separated cases (default: all)")
     parser.add_argument("--max-n", type=int, help="--scaling: cap N at this")
     parser.add_argument("--plot-only", action="store_true",
-                        help="--scaling: redraw the .png from an existing --out CSV")
+                        help="redraw the scaling .png from an existing --out CSV")
     args = parser.parse_args(argv)
-    if args.n < 100 or (args.max_n is not None and args.max_n < 100):
-        parser.error(f"--n/--max-n {min(args.n, args.max_n or args.n)}: use at least 100 "
-                     "particles")
+    if args.n < 100:
+        parser.error(f"--n {args.n}: use at least 100 particles")
+    if args.max_n is not None and args.max_n < 100:
+        parser.error(f"--max-n {args.max_n}: use at least 100 particles")
     if args.threads < 1 or args.repeats < 1 or (args.rounds is not None and args.rounds < 1):
         parser.error("--threads, --repeats and --rounds must be >= 1")
-    if not (args.temperature > 0 and args.myr > 0 and args.warm_myr >= 0):
+    args.scaling = args.scaling or args.plot_only
+    cases = args.cases.split(",")
+    if not set(cases) <= set(SCALING):
+        parser.error(f"--cases {args.cases}: choose from {', '.join(SCALING)}")
+    disk = args.disk or (args.scaling and "disk" in cases)
+    if disk and not (args.temperature > 0 and args.myr > 0 and args.warm_myr >= 0):
         parser.error("--temperature and --myr must be > 0, --warm-myr >= 0")
     if sum((args.grid, args.disk, args.scaling)) > 1:
         parser.error("choose one of --grid, --disk and --scaling")
     if args.rounds is not None and not (args.baseline or args.scaling):
         parser.error("--rounds needs --baseline or --scaling")
-    cases = args.cases.split(",")
-    if not set(cases) <= set(SCALING):
-        parser.error(f"--cases {args.cases}: choose from {', '.join(SCALING)}")
     out = Path(args.out)
-    if args.scaling and args.plot_only:
+    if args.plot_only:
         from .io import read_csv
 
         if not out.is_file():
@@ -451,23 +479,11 @@ def main(argv=None):
             revs = revisions(args.baseline)
         except InputError as err:
             parser.error(str(err))
-        if args.scaling:
-            specs = scaling_specs(cases, args.max_n)
-            table = run_rows(specs, revs, args.rounds or 1, args, out, SCALING_COLUMNS)
-            plot_scaling(table, out.with_suffix(".png"))
-            summarise(table, ("case", "n", "threads"), "us_per_update")
-            print(f"wrote {out} and {out.with_suffix('.png')}")
-            return 0
-        if args.disk:
-            specs, columns, keys = [("disk", args.n, args.threads)], DISK_COLUMNS, (
-                "n", "temperature", "threads")
-        else:
-            specs = GRID if args.grid else [(args.case, args.n, args.threads)]
-            columns, keys = COLUMNS, ("case", "n", "threads")
-        table = run_rows(specs, revs, args.rounds or 3, args, out, SIDE_COLUMNS + columns)
-        summarise(table, keys, "s_per_myr" if args.disk else "updates_per_s")
-        print(f"wrote {out}")
-        return 0
+        try:
+            return _side_by_side(args, cases, revs, out)
+        except RuntimeError as err:  # a row's process failed (its output is above)
+            print(f"error: {err}", file=sys.stderr)
+            return 1
     if args.grid:
         for case, n, threads in GRID:
             cmd = [sys.executable, "-m", "galsph.bench", "--case", case, "--n", str(n),
