@@ -18,8 +18,8 @@ import numpy as np
 from numba import njit, prange
 
 from .kernel import dw_q, sigma, w_q
-from .neighbours import (BLOCK, CHUNKS, active_bounds, candidate_count, collect_grow, compact,
-                         fill_candidates, leaf_buffer)
+from .neighbours import (BLOCK, CHUNKS, candidate_count, collect_grow, compact, fill_candidates,
+                         fill_leaf, leaf_buffer)
 
 # h may grow by this factor over its predicted value without a new neighbour walk
 SLACK = 1.1
@@ -155,25 +155,20 @@ def density_pass(leaves, active, slice_offsets, slices, depth, start, end, x, v,
     candidate leaves must be complete to 2 SLACK max(h) of each leaf.  Particles whose h outgrows
     that get status NEED_WIDER and are finished by `density_wider`.
     """
-    first_leaf = (1 << depth) - 1
     nleaf = leaves.shape[0]
     for t in prange(CHUNKS):
-        buf, pj, pm, r2, keep, sel = leaf_buffer(256)
+        bufs = leaf_buffer(256)
         fr, fm, fdvdx, terms = _solve_buffers(256)
         qlo = np.empty(3)
         qhi = np.empty(3)
         for blk in range(t, (nleaf + BLOCK - 1) // BLOCK, CHUNKS):
             for c in range(blk * BLOCK, min(blk * BLOCK + BLOCK, nleaf)):
-                k = first_leaf + leaves[c]
-                s0 = slice_offsets[c]
-                s1 = slice_offsets[c + 1]
-                tot = candidate_count(slices, s0, s1, start, end)
-                if tot > pj.shape[0]:
-                    buf, pj, pm, r2, keep, sel = leaf_buffer(2 * tot)
-                    fr, fm, fdvdx, terms = _solve_buffers(2 * tot)
-                hleaf = active_bounds(start[k], end[k], active, x, h, qlo, qhi)
-                nb, own = fill_candidates(slices, s0, s1, start, end, k, qlo, qhi, hleaf, SLACK,
-                                          x, h, v, signs, offsets, buf, pj, pm)
+                k, nb, own, hleaf, bufs = fill_leaf(c, leaves, slice_offsets, slices, depth,
+                                                    start, end, active, x, h, v, SLACK, signs,
+                                                    offsets, bufs, qlo, qhi)
+                buf, pj, pm, r2, keep, sel = bufs
+                if pj.shape[0] > fr.shape[0]:
+                    fr, fm, fdvdx, terms = _solve_buffers(pj.shape[0])
                 rwalk = 2.0 * SLACK * hleaf
                 for i in range(start[k], end[k]):
                     if not active[i]:

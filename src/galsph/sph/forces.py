@@ -18,8 +18,7 @@ import numpy as np
 from numba import njit, prange
 
 from .kernel import dw_q, w_q
-from .neighbours import (BLOCK, CHUNKS, active_bounds, candidate_count, compact, fill_candidates,
-                         leaf_buffer)
+from .neighbours import BLOCK, CHUNKS, compact, fill_leaf, leaf_buffer
 from .viscosity import pair_viscosity
 
 # pairs gathered and evaluated together by one vectorised loop (`_pair_block`)
@@ -78,25 +77,19 @@ def force_pass(leaves, active, slice_offsets, slices, depth, start, end, x, v, m
     hinv, wnorm, gnorm are 1/h, sigma/h^d and sigma/h^(d+1) per particle
     (`kernel.kernel_norms`).
     """
-    first_leaf = (1 << depth) - 1
     nleaf = leaves.shape[0]
     for t in prange(CHUNKS):
-        buf, pj, pm, r2, keep, sel = leaf_buffer(256)
+        bufs = leaf_buffer(256)
         P = np.empty((16, PAIR_BLOCK))
         out = np.empty((4, PAIR_BLOCK))
         qlo = np.empty(3)
         qhi = np.empty(3)
         for blk in range(t, (nleaf + BLOCK - 1) // BLOCK, CHUNKS):
             for c_ in range(blk * BLOCK, min(blk * BLOCK + BLOCK, nleaf)):
-                k = first_leaf + leaves[c_]
-                s0 = slice_offsets[c_]
-                s1 = slice_offsets[c_ + 1]
-                tot = candidate_count(slices, s0, s1, start, end)
-                if tot > pj.shape[0]:
-                    buf, pj, pm, r2, keep, sel = leaf_buffer(2 * tot)
-                hleaf = active_bounds(start[k], end[k], active, x, h, qlo, qhi)
-                nb, _ = fill_candidates(slices, s0, s1, start, end, k, qlo, qhi, hleaf, 1.0, x,
-                                        h, v, signs, offsets, buf, pj, pm)
+                k, nb, _, _, bufs = fill_leaf(c_, leaves, slice_offsets, slices, depth, start,
+                                              end, active, x, h, v, 1.0, signs, offsets, bufs,
+                                              qlo, qhi)
+                buf, pj, pm, r2, keep, sel = bufs
                 for i in range(start[k], end[k]):
                     if active[i]:
                         _particle_forces(i, nb, buf, pj, r2, keep, sel, P, out, x, v, m, h, hinv,

@@ -11,9 +11,10 @@ smoothing length of each node are refitted (O(N)).
 Queries walk the tree once per leaf (a group of <= `leaf_size` particles) and return the candidate
 leaves, each with the image (periodic copy or mirror, see `boundaries`) it is seen through.  A node
 is opened when its box comes within `radius` of the query box or, for the symmetric search of the
-force loop, within twice its own largest h.  The density and force loops then test each candidate
-leaf's box against each particle before looking at its particles.  The cost is O(N log N) for the
-build and O(log N + k) per leaf walk, whatever the spread of h.
+force loop, within twice its own largest h.  The density and force passes then copy, once per
+leaf, the particles of those candidate leaves that can reach the leaf's active particles into a
+buffer, from which each active particle selects its neighbours (`fill_leaf`).  The cost is
+O(N log N) for the build and O(log N + k) per leaf walk, whatever the spread of h.
 """
 import numpy as np
 from numba import njit, prange
@@ -206,6 +207,29 @@ def leaf_buffer(size):
     return (np.empty((BUFFER_ROWS, size)), np.empty(size, dtype=np.uint32),
             np.empty(size, dtype=np.uint8), np.empty(size), np.empty(size, dtype=np.uint8),
             np.empty(size, dtype=np.uint32))
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def fill_leaf(c, leaves, slice_offsets, slices, depth, start, end, active, x, h, v, slack, signs,
+              offsets, bufs, qlo, qhi):
+    """Buffer the candidates of entry c of the leaf list for its active particles, within
+    2 slack max(h_active, h_j) of their box [qlo, qhi] (`fill_candidates`), growing the buffers
+    `bufs` (a `leaf_buffer`) when the candidate leaves hold more particles than they fit.
+
+    Returns the leaf's node, the candidate count, the buffer position of the leaf's own first
+    particle, the largest active h and the buffers.
+    """
+    k = (1 << depth) - 1 + leaves[c]
+    s0 = slice_offsets[c]
+    s1 = slice_offsets[c + 1]
+    tot = candidate_count(slices, s0, s1, start, end)
+    if tot > bufs[1].shape[0]:
+        bufs = leaf_buffer(2 * tot)
+    buf, pj, pm = bufs[0], bufs[1], bufs[2]
+    hq = active_bounds(start[k], end[k], active, x, h, qlo, qhi)
+    nb, own = fill_candidates(slices, s0, s1, start, end, k, qlo, qhi, hq, slack, x, h, v, signs,
+                              offsets, buf, pj, pm)
+    return k, nb, own, hq, bufs
 
 
 @njit(cache=True, error_model="numpy")
