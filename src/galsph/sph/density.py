@@ -147,8 +147,8 @@ def _solve_buffers(size):
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
-def density_pass(leaves, active, slice_offsets, slices, depth, start, end, x, v, m, h, rho, divv,
-                 nneigh, status, signs, offsets, ndim, hfact, tol):
+def density_pass(leaves, active, slice_offsets, slices, depth, start, end, box_lo, box_hi, hmax,
+                 x, v, m, h, rho, divv, nneigh, status, signs, offsets, ndim, hfact, tol):
     """Update h, rho, div v and neighbour counts of the active particles of the listed leaves.
 
     `h` holds the predicted smoothing lengths on entry (the Newton starting guesses); the
@@ -164,8 +164,9 @@ def density_pass(leaves, active, slice_offsets, slices, depth, start, end, x, v,
         for blk in range(t, (nleaf + BLOCK - 1) // BLOCK, CHUNKS):
             for c in range(blk * BLOCK, min(blk * BLOCK + BLOCK, nleaf)):
                 k, nb, own, hleaf, bufs = fill_leaf(c, leaves, slice_offsets, slices, depth,
-                                                    start, end, active, x, h, v, SLACK, signs,
-                                                    offsets, bufs, qlo, qhi)
+                                                    start, end, box_lo, box_hi, hmax, active, x,
+                                                    h, v, SLACK, False, signs, offsets, bufs,
+                                                    qlo, qhi)
                 buf, pj, pm, r2, keep, sel = bufs
                 if pj.shape[0] > fr.shape[0]:
                     fr, fm, fdvdx, terms = _solve_buffers(pj.shape[0])
@@ -205,8 +206,8 @@ def density_wider(idx, margin, x, v, m, h, rho, divv, nneigh, status, depth, sta
             tot = candidate_count(out, 0, nout, start, end)
             buf, pj, pm, r2, keep, sel = leaf_buffer(tot)
             fr, fm, fdvdx, terms = _solve_buffers(tot)
-            nb, _ = fill_candidates(out, 0, nout, start, end, -1, q, q, h0, SLACK, x, h, v, signs,
-                                    offsets, buf, pj, pm)
+            nb, _ = fill_candidates(out, 0, nout, start, end, -1, q, q, h0, SLACK, False, box_lo,
+                                    box_hi, hmax, x, h, v, signs, offsets, buf, pj, pm)
             self_pos = -1
             for b in range(nb):
                 if pj[b] == i and pm[b] == 0:

@@ -66,9 +66,9 @@ def _force_set(xi0, xi1, xi2, h_i, n, buf, r2, keep, sel):
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
-def force_pass(leaves, active, slice_offsets, slices, depth, start, end, x, v, m, h, hinv, wnorm,
-               gnorm, rho, c, p_over_rho2, alpha, beta_fixed, bins, signs, offsets, epsilon, acc,
-               dudt, xsph, mu_max, neighbour_bin):
+def force_pass(leaves, active, slice_offsets, slices, depth, start, end, box_lo, box_hi, hmax, x,
+               v, m, h, hinv, wnorm, gnorm, rho, c, p_over_rho2, alpha, beta_fixed, bins, signs,
+               offsets, epsilon, acc, dudt, xsph, mu_max, neighbour_bin):
     """Accelerations, du/dt and XSPH corrections (epsilon * sum) of the active particles.
 
     The candidate leaves must be complete to 2 max(h_i, h_j).  Also returns, per particle, the
@@ -87,8 +87,8 @@ def force_pass(leaves, active, slice_offsets, slices, depth, start, end, x, v, m
         for blk in range(t, (nleaf + BLOCK - 1) // BLOCK, CHUNKS):
             for c_ in range(blk * BLOCK, min(blk * BLOCK + BLOCK, nleaf)):
                 k, nb, _, _, bufs = fill_leaf(c_, leaves, slice_offsets, slices, depth, start,
-                                              end, active, x, h, v, 1.0, signs, offsets, bufs,
-                                              qlo, qhi)
+                                              end, box_lo, box_hi, hmax, active, x, h, v, 1.0,
+                                              True, signs, offsets, bufs, qlo, qhi)
                 buf, pj, pm, r2, keep, sel = bufs
                 for i in range(start[k], end[k]):
                     if active[i]:

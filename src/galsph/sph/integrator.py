@@ -393,8 +393,8 @@ class Simulation:
         t_nb = time.perf_counter()
 
         h_pred = self.h[idx]
-        density_pass(leaves, active, offs, slices, tree.depth, tree.start, tree.end, self.x, self.v,
-                     self.mass, self.h, self.rho, self.divv, self.nneigh, self.status, signs,
+        density_pass(leaves, active, offs, slices, *tree.arrays(), self.x, self.v, self.mass,
+                     self.h, self.rho, self.divv, self.nneigh, self.status, signs,
                      offsets, p.ndim, p.hfact, p.h_tolerance)
         status = self.status[idx]
         wider = idx[status == NEED_WIDER]
@@ -429,8 +429,8 @@ class Simulation:
                  p.pressure_switch, p.external_pressure, c, p_over_rho2)
         hinv, wnorm, gnorm = np.empty(self.n), np.empty(self.n), np.empty(self.n)
         kernel_norms(self.h, p.ndim, hinv, wnorm, gnorm)
-        force_pass(leaves, active, offs, slices, tree.depth, tree.start, tree.end, self.x, self.v,
-                   self.mass, self.h, hinv, wnorm, gnorm, self.rho, c, p_over_rho2, self.alpha,
+        force_pass(leaves, active, offs, slices, *tree.arrays(), self.x, self.v, self.mass,
+                   self.h, hinv, wnorm, gnorm, self.rho, c, p_over_rho2, self.alpha,
                    p.beta_fixed, self.bin, signs, offsets, p.xsph_epsilon, self.acc, self.dudt,
                    self.xsph, self.mu_max, self.neighbour_bin)
         if self.external is not None and idx.size:

@@ -210,11 +210,12 @@ def leaf_buffer(size):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def fill_leaf(c, leaves, slice_offsets, slices, depth, start, end, active, x, h, v, slack, signs,
-              offsets, bufs, qlo, qhi):
+def fill_leaf(c, leaves, slice_offsets, slices, depth, start, end, box_lo, box_hi, hmax, active,
+              x, h, v, slack, symmetric, signs, offsets, bufs, qlo, qhi):
     """Buffer the candidates of entry c of the leaf list for its active particles, within
-    2 slack max(h_active, h_j) of their box [qlo, qhi] (`fill_candidates`), growing the buffers
-    `bufs` (a `leaf_buffer`) when the candidate leaves hold more particles than they fit.
+    2 slack h_active (max(h_active, h_j) if `symmetric`) of their box [qlo, qhi]
+    (`fill_candidates`), growing the buffers `bufs` (a `leaf_buffer`) when the candidate leaves
+    hold more particles than they fit.  The tree's boxes and largest h must be current.
 
     Returns the leaf's node, the candidate count, the buffer position of the leaf's own first
     particle, the largest active h and the buffers.
@@ -227,17 +228,19 @@ def fill_leaf(c, leaves, slice_offsets, slices, depth, start, end, active, x, h,
         bufs = leaf_buffer(2 * tot)
     buf, pj, pm = bufs[0], bufs[1], bufs[2]
     hq = active_bounds(start[k], end[k], active, x, h, qlo, qhi)
-    nb, own = fill_candidates(slices, s0, s1, start, end, k, qlo, qhi, hq, slack, x, h, v, signs,
-                              offsets, buf, pj, pm)
+    nb, own = fill_candidates(slices, s0, s1, start, end, k, qlo, qhi, hq, slack, symmetric,
+                              box_lo, box_hi, hmax, x, h, v, signs, offsets, buf, pj, pm)
     return k, nb, own, hq, bufs
 
 
 @njit(cache=True, error_model="numpy")
-def fill_candidates(slices, s0, s1, start, end, own, qlo, qhi, hq, slack, x, h, v, signs,
-                    offsets, buf, pj, pm):
-    """Copy the particles of candidate leaves s0..s1 that may lie within 2 slack max(hq, h_j)
-    of the query box [qlo, qhi] into the buffer, in order (rows: position, h, velocity, with
-    the image applied); the passes read the rest of a neighbour's data through pj.
+def fill_candidates(slices, s0, s1, start, end, own, qlo, qhi, hq, slack, symmetric, box_lo,
+                    box_hi, hmax, x, h, v, signs, offsets, buf, pj, pm):
+    """Copy the particles of candidate leaves s0..s1 that may lie within 2 slack hq of the query
+    box [qlo, qhi] (2 slack max(hq, h_j) if `symmetric`) into the buffer, in order (rows:
+    position, h, velocity, with the image applied); the passes read the rest of a neighbour's
+    data through pj.  A candidate leaf whose box (image applied) lies beyond that reach with its
+    largest h is skipped whole: no particle of it could pass, so the buffer is the same.
 
     Returns the count and the buffer position of the first particle of leaf `own` (seen
     directly; -1 if absent), whose particles are all kept, in order, active or not.
@@ -253,6 +256,20 @@ def fill_candidates(slices, s0, s1, start, end, own, qlo, qhi, hq, slack, x, h, 
             own_first = np.int64(b)
         s_0, s_1, s_2 = signs[m, 0], signs[m, 1], signs[m, 2]
         o0, o1, o2 = offsets[m, 0], offsets[m, 1], offsets[m, 2]
+        if not whole:
+            gap2 = 0.0
+            for a in range(3):
+                if signs[m, a] > 0.0:
+                    nlo = box_lo[k, a] + offsets[m, a]
+                    nhi = box_hi[k, a] + offsets[m, a]
+                else:
+                    nlo = -box_hi[k, a] + offsets[m, a]
+                    nhi = -box_lo[k, a] + offsets[m, a]
+                g = max(max(nlo - qhi[a], qlo[a] - nhi), 0.0)
+                gap2 += g * g
+            lim = reach * (max(hq, hmax[k]) if symmetric else hq)
+            if gap2 >= lim * lim * REACH_MARGIN:
+                continue
         for j in range(U(start[k]), U(end[k])):
             p0 = s_0 * x[j, 0] + o0
             p1 = s_1 * x[j, 1] + o1
@@ -261,7 +278,7 @@ def fill_candidates(slices, s0, s1, start, end, own, qlo, qhi, hq, slack, x, h, 
             g1 = max(max(qlo[1] - p1, p1 - qhi[1]), 0.0)
             g2 = max(max(qlo[2] - p2, p2 - qhi[2]), 0.0)
             hj = h[j]
-            lim = reach * max(hq, hj)
+            lim = reach * (max(hq, hj) if symmetric else hq)
             if g0 * g0 + g1 * g1 + g2 * g2 >= lim * lim * REACH_MARGIN and not whole:
                 continue
             buf[0, b] = p0
