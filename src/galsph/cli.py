@@ -737,6 +737,10 @@ def _add_disk(subparsers):
                    help="time integrator (default leapfrog)")
     p.add_argument("--alpha", type=float, metavar="A", help="viscosity alpha (default 1)")
     p.add_argument("--courant", type=float, metavar="C", help="Courant factor (default 0.3)")
+    p.add_argument("--force-criterion", choices=["total", "hydro"],
+                   help="acceleration in the step criterion 0.25 sqrt(h/|a|): total (default) or "
+                   "the SPH one alone, so that the galactic field does not set the step (about "
+                   "30%% fewer updates; benchmarks/2026-12-18-amd-epyc-2vcpu/)")
     _add_long_run_options(p)
     p.set_defaults(run=_run_disk, parser=p)
 
@@ -762,6 +766,7 @@ def _run_disk(args):
         paths = run_disk(args.ics, out_dir, args.t_end, snapshot_every=args.snapshot_every,
                          temperature=args.temperature, two_phase=args.two_phase,
                          integrator=args.integrator, alpha=args.alpha, courant=args.courant,
+                         force_criterion=args.force_criterion,
                          checkpoint_every=args.checkpoint_every,
                          progress=sys.stderr.isatty() if args.progress is None else args.progress)
     except InputError as err:

@@ -58,6 +58,7 @@ def test_two_phase_keeps_each_particle_temperature(tmp_path):
     (dict(two_phase=True), "needs initial conditions with a `temperature`"),
     (dict(temperature=50.0, snapshot_every=3.0), "whole number of snapshot intervals"),
     (dict(temperature=50.0, scheme="gsph"), "unknown scheme"),
+    (dict(temperature=50.0, force_criterion="gravity"), "force_criterion"),
 ])
 def test_bad_input_writes_nothing(tmp_path, kwargs, match):
     with pytest.raises(InputError, match=match):

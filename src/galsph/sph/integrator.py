@@ -433,7 +433,10 @@ class Simulation:
                    self.h, hinv, wnorm, gnorm, self.rho, c, p_over_rho2, self.alpha,
                    p.beta_fixed, self.bin, signs, offsets, p.xsph_epsilon, self.acc, self.dudt,
                    self.xsph, self.mu_max, self.neighbour_bin)
+        acc_step = self.acc
         if self.external is not None and idx.size:
+            if p.force_criterion == "hydro":
+                acc_step = self.acc.copy()
             xa = self.x[idx]
             ax, ay, az = self.external.acceleration(xa[:, 0], xa[:, 1], xa[:, 2],
                                                     self.time_of(tick))
@@ -444,6 +447,7 @@ class Simulation:
 
         held = idx[self.fixed[idx]]
         self.acc[held] = 0.0
+        acc_step[held] = 0.0
         self.dudt[held] = 0.0
         self.xsph[held] = 0.0
         if p.variable_alpha:
@@ -453,7 +457,7 @@ class Simulation:
                               p.eos == "adiabatic", self.h_floor)
         if bad >= 0:
             self._fail(tick, bad, BAD_VALUE[code])
-        self._advance(tick, idx, c)
+        self._advance(tick, idx, c, acc_step)
         self.tick = tick
         self.n_evaluations += 1
         self.particle_updates += idx.size
@@ -464,8 +468,9 @@ class Simulation:
         self.timers["integrate"] += (t_pred - t_start) + (t_end - t_force)
         return idx.size
 
-    def _advance(self, tick, idx, c):
-        """Choose new bins for particles starting a step, then apply the integrator update."""
+    def _advance(self, tick, idx, c, acc_step):
+        """Choose new bins for particles starting a step (the force criterion on `acc_step`),
+        then apply the integrator update."""
         p = self.params
         if p.integrator == "rk2":
             starting = idx[self.phase[idx] == 0]
@@ -474,7 +479,7 @@ class Simulation:
         if starting.size:
             wanted = np.empty(self.n, dtype=np.int64)
             choose_bins(starting, self.h, c, self.divv, self.alpha, p.beta_fixed, self.mu_max,
-                        self.acc, self.neighbour_bin, p.courant, p.force_factor, p.dt_max,
+                        acc_step, self.neighbour_bin, p.courant, p.force_factor, p.dt_max,
                         p.max_bin, p.limiter_levels, wanted)
             w = wanted[starting]
             if np.any(w < 0):

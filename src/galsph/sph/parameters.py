@@ -14,6 +14,7 @@ SCHEMES = {"sph": (False, False), "xsph": (True, False), "asph": (False, True),
 EOS_KINDS = ("isothermal", "adiabatic")
 INTEGRATORS = ("rk2", "leapfrog")
 TIMESTEPPING = ("individual", "global")
+FORCE_CRITERIA = ("total", "hydro")
 
 
 @dataclass(frozen=True)
@@ -40,6 +41,10 @@ class SPHParameters:
                       fraction of h; the density then matches the sum to ~h_tolerance^2
       courant         Courant factor C in dt = C h / v_sig
       force_factor    factor f in dt = f sqrt(h/|a|)
+      force_criterion which acceleration |a| in that criterion is: total (SPH + external field,
+                      the default) | hydro (the SPH acceleration only, so that a smooth external
+                      field does not set the hydrodynamic step; orbits are then limited by the
+                      Courant condition and dt_max alone)
       integrator      rk2 (thesis, midpoint) | leapfrog (kick-drift-kick)
       timestepping    individual (block steps dt_max/2^n) | global (one step for all)
       dt_max          largest timestep; output times must be multiples of it
@@ -69,6 +74,7 @@ class SPHParameters:
     h_tolerance: float = 1e-3
     courant: float = 0.3
     force_factor: float = 0.25
+    force_criterion: str = "total"
     integrator: str = "rk2"
     timestepping: str = "individual"
     dt_max: float = 0.1
@@ -90,6 +96,8 @@ class SPHParameters:
             bad("integrator", f"choose from {', '.join(INTEGRATORS)}")
         if self.timestepping not in TIMESTEPPING:
             bad("timestepping", f"choose from {', '.join(TIMESTEPPING)}")
+        if self.force_criterion not in FORCE_CRITERIA:
+            bad("force_criterion", f"choose from {', '.join(FORCE_CRITERIA)}")
         if self.ndim not in (1, 2, 3):
             bad("ndim", "must be 1, 2 or 3")
         if not self.gamma > 1.0:
