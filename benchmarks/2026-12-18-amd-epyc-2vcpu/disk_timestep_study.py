@@ -5,8 +5,10 @@ and `galsph ics` make it), run to 100 Myr three ways:
 
   total     the default: force criterion dt = 0.25 sqrt(h/|a|) on the total acceleration;
   hydro     force_criterion="hydro": the same criterion on the SPH acceleration only;
-  leaf16    the default with leaf_size 16: a change of the order of summation only, so its
-            difference from `total` is the noise floor of chaotic disk runs (round-off grown).
+  leaf16    the default with leaf_size 16: a change of the order of summation only, meant as
+            the noise floor of round-off grown by the dynamics.  Measured: it matches `total`
+            to ~1e-15 in every statistic, so over 100 Myr these statistics do not amplify
+            round-off, and the differences of `hydro` (0.1-0.4%) are its own.
 
 Written: one CSV row per run (updates, wall time, L_z drift, Sigma(R) ring measure, density
 percentiles, and the L1 difference of Sigma(R) from `total`).
