@@ -1,4 +1,6 @@
 """Time integration: convergence order, conservation, block timesteps, checkpoints, guards."""
+import functools
+
 import numpy as np
 import pytest
 
@@ -198,9 +200,11 @@ def _lz(mass, x, v):
     return float(np.sum(mass * (x[:, 0] * v[:, 1] - x[:, 1] * v[:, 0])))
 
 
+@functools.lru_cache(maxsize=None)
 def _cold_ring(force_criterion, t_end):
     """A cold gas annulus (0.8 < R < 1.2, Mach ~30) on circular orbits, run to `t_end`;
-    returns the run and its L_z at t = 0."""
+    returns the run and its L_z at t = 0 (cached: the reference run serves both tests; they
+    only read it)."""
     rng = np.random.default_rng(11)
     n = 2000
     r = np.sqrt(rng.uniform(0.8 ** 2, 1.2 ** 2, n))

@@ -433,10 +433,11 @@ class Simulation:
                    self.h, hinv, wnorm, gnorm, self.rho, c, p_over_rho2, self.alpha,
                    p.beta_fixed, self.bin, signs, offsets, p.xsph_epsilon, self.acc, self.dudt,
                    self.xsph, self.mu_max, self.neighbour_bin)
-        acc_step = self.acc
+        acc_step = self.acc  # what the force criterion of the bins sees (rows idx are read)
         if self.external is not None and idx.size:
             if p.force_criterion == "hydro":
-                acc_step = self.acc.copy()
+                acc_step = np.empty_like(self.acc)
+                acc_step[idx] = self.acc[idx]
             xa = self.x[idx]
             ax, ay, az = self.external.acceleration(xa[:, 0], xa[:, 1], xa[:, 2],
                                                     self.time_of(tick))

@@ -257,6 +257,9 @@ def fill_candidates(slices, s0, s1, start, end, own, qlo, qhi, hq, slack, symmet
         s_0, s_1, s_2 = signs[m, 0], signs[m, 1], signs[m, 2]
         o0, o1, o2 = offsets[m, 0], offsets[m, 1], offsets[m, 2]
         if not whole:
+            # the leaf's box carried to the image as each particle is below (not the query box
+            # carried back, as `collect` does): rounding is then monotone, so no particle that
+            # the test below would keep lies in a skipped leaf
             gap2 = 0.0
             for a in range(3):
                 if signs[m, a] > 0.0:
