@@ -4,7 +4,9 @@ sinusoidal potential of eq 3.1.
 `GalacticPotential()` has the thesis defaults; `pot.phi(x, y, z, t)` is in (km/s)^2 and
 `pot.acceleration(x, y, z, t)` in (km/s)^2/kpc for x, y, z in kpc and t in Myr.
 """
-from .galactic import CoxGomezSpiral, GalacticPotential, Halo, LogarithmicDisk
+from .galactic import (NAMED_POTENTIALS, CoxGomezSpiral, GalacticPotential, Halo, LogarithmicDisk,
+                       named_potential, potential_name)
 from .sinusoid import SinusoidalPotential
 
-__all__ = ["CoxGomezSpiral", "GalacticPotential", "Halo", "LogarithmicDisk", "SinusoidalPotential"]
+__all__ = ["NAMED_POTENTIALS", "CoxGomezSpiral", "GalacticPotential", "Halo", "LogarithmicDisk",
+           "SinusoidalPotential", "named_potential", "potential_name"]

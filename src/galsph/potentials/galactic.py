@@ -58,6 +58,15 @@ SPIRAL_DEFAULTS = {"n_arms": 4, "pattern_speed": 2e-8, "rho0": 1.0, "mean_mass":
                    "pitch_angle": 15.0, "r0": 8.0, "rs": 7.0, "height": 0.18,
                    "cn": (8.0 / (3.0 * math.pi), 0.5, 8.0 / (15.0 * math.pi))}
 
+# Named variants of the potential (GalacticPotential keyword overrides).
+# - printed: the thesis's Section 4.3 as printed; corotation at 13.1 kpc.
+# - corotation11: the constants of Phantom's implementation of the same model (a log disk of
+#   v0 = 214.9 km/s and no halo; the same spiral). Its corotation radius, 10.9 kpc, is the
+#   "approximately 11 kpc" that the thesis states (Sections 4.3, 4.5, 4.6) and that its printed
+#   constants do not give; the 4:1 resonance moves from 7.6 to 7.0 kpc.
+#   Peer data: ../shared/reference/phantom_disk.
+NAMED_POTENTIALS = {"printed": {}, "corotation11": {"v0": 214.9, "halo": False}}
+
 # Below this cylindrical radius (kpc) the spiral term is set to zero: its phase ln(R) is
 # undefined on the axis, while its amplitude there falls as R^2.
 _R_AXIS = 1e-8
@@ -526,3 +535,23 @@ class GalacticPotential(_Potential):
         if f(lo) <= 0 or f(r_max) >= 0:
             raise ValueError(f"no corotation radius between {lo} and {r_max} kpc")
         return brentq(f, lo, r_max, xtol=1e-10)
+
+
+def named_potential(name):
+    """The GalacticPotential keyword overrides of the variant `name` (NAMED_POTENTIALS)."""
+    if name not in NAMED_POTENTIALS:
+        raise ValueError(f"potential {name!r}: unknown; known: {', '.join(NAMED_POTENTIALS)}")
+    return dict(NAMED_POTENTIALS[name])
+
+
+def potential_name(parameters):
+    """The NAMED_POTENTIALS variant whose GalacticPotential has these `parameters()` (None if
+    none has); the spiral's number of arms may differ (Fig 4.8 runs two)."""
+    params = {k: (list(v) if isinstance(v, (list, tuple)) else v) for k, v in parameters.items()}
+    for name, overrides in NAMED_POTENTIALS.items():
+        want = GalacticPotential(**overrides).parameters()
+        want = {k: (list(v) if isinstance(v, (list, tuple)) else v) for k, v in want.items()}
+        if {k: v for k, v in params.items() if k != "n_arms"} == {
+                k: v for k, v in want.items() if k != "n_arms"}:
+            return name
+    return None

@@ -17,13 +17,32 @@ from .. import units
 from .galactic import point_acc
 
 
+SWITCH_ON_LAWS = ("linear", "quintic")
+
+
 @njit(cache=True)
-def _ramped_acc(px, py, pz, t, ramp_start, ramp_time, flags, disk_p, halo_p, spiral_p, cn):
-    """Acceleration with the spiral's amplitude rising linearly from 0 at ramp_start to 1 at
-    ramp_start + ramp_time (full strength throughout if ramp_time <= 0)."""
+def switch_on(s, law):
+    """The spiral's amplitude at the fraction s of its switch-on (clipped to [0, 1]).
+
+    law 0, linear: s. law 1, quintic: Dehnen's (2000, AJ 119, 800, eq 4) smooth switch
+    3/16 xi^5 - 5/8 xi^3 + 15/16 xi + 1/2, xi = 2 s - 1, whose first and second derivatives
+    vanish at both ends, so that the switch-on leaves almost no free epicycles.
+    """
+    s = min(max(s, 0.0), 1.0)
+    if law == 0:
+        return s
+    xi = 2.0 * s - 1.0
+    return xi * (xi * xi * (0.1875 * xi * xi - 0.625) + 0.9375) + 0.5
+
+
+@njit(cache=True)
+def _ramped_acc(px, py, pz, t, ramp_start, ramp_time, law, flags, disk_p, halo_p, spiral_p,
+                cn):
+    """Acceleration with the spiral's amplitude rising from 0 at ramp_start to 1 at
+    ramp_start + ramp_time by `switch_on` law `law` (full strength if ramp_time <= 0)."""
     ax, ay, az = point_acc(px, py, pz, t, flags[:3], disk_p, halo_p, spiral_p, cn)
     if flags[2] and ramp_time > 0.0:
-        scale = min(max((t - ramp_start) / ramp_time, 0.0), 1.0)
+        scale = switch_on((t - ramp_start) / ramp_time, law)
         sx, sy, sz = point_acc(px, py, pz, t, flags[3:], disk_p, halo_p, spiral_p, cn)
         ax += (scale - 1.0) * sx
         ay += (scale - 1.0) * sy
@@ -32,8 +51,8 @@ def _ramped_acc(px, py, pz, t, ramp_start, ramp_time, flags, disk_p, halo_p, spi
 
 
 @njit(cache=True, parallel=True)
-def _leapfrog(x, y, z, vx, vy, vz, t0, dt, nsteps, kick, ramp_start, ramp_time, flags, disk_p,
-              halo_p, spiral_p, cn):
+def _leapfrog(x, y, z, vx, vy, vz, t0, dt, nsteps, kick, ramp_start, ramp_time, law, flags,
+              disk_p, halo_p, spiral_p, cn):
     """Advance every particle `nsteps` KDK steps of `dt` Myr from time t0 (in place).
 
     flags[:3] switch disk, halo and spiral on; flags[3:] select the spiral alone (for the ramp).
@@ -42,8 +61,8 @@ def _leapfrog(x, y, z, vx, vy, vz, t0, dt, nsteps, kick, ramp_start, ramp_time, 
         px, py, pz = x[i], y[i], z[i]
         ux, uy, uz = vx[i], vy[i], vz[i]
         t = t0
-        ax, ay, az = _ramped_acc(px, py, pz, t, ramp_start, ramp_time, flags, disk_p, halo_p,
-                                 spiral_p, cn)
+        ax, ay, az = _ramped_acc(px, py, pz, t, ramp_start, ramp_time, law, flags, disk_p,
+                                 halo_p, spiral_p, cn)
         for _ in range(nsteps):
             ux += 0.5 * kick * ax
             uy += 0.5 * kick * ay
@@ -52,8 +71,8 @@ def _leapfrog(x, y, z, vx, vy, vz, t0, dt, nsteps, kick, ramp_start, ramp_time, 
             py += kick * uy
             pz += kick * uz
             t += dt
-            ax, ay, az = _ramped_acc(px, py, pz, t, ramp_start, ramp_time, flags, disk_p,
-                                     halo_p, spiral_p, cn)
+            ax, ay, az = _ramped_acc(px, py, pz, t, ramp_start, ramp_time, law, flags,
+                                     disk_p, halo_p, spiral_p, cn)
             ux += 0.5 * kick * ax
             uy += 0.5 * kick * ay
             uz += 0.5 * kick * az
@@ -62,12 +81,13 @@ def _leapfrog(x, y, z, vx, vy, vz, t0, dt, nsteps, kick, ramp_start, ramp_time, 
 
 
 def integrate_orbits(potential, pos, vel, t0, t1, dt, progress=None, chunks=50,
-                     spiral_ramp=0.0):
+                     spiral_ramp=0.0, switch_on_law="linear"):
     """Positions and velocities at t1 (Myr) of test particles at `pos`, `vel` (N, 3) at t0.
 
     Fixed steps of at most `dt` Myr (the interval is split into a whole number of equal steps);
     t1 may be before t0 (the steps are then negative). With `spiral_ramp` > 0 (Myr) the spiral
-    grows linearly from zero at t0 to full strength at t0 + spiral_ramp. `progress(t)` is called
+    grows from zero at t0 to full strength at t0 + spiral_ramp, by `switch_on_law` (one of
+    SWITCH_ON_LAWS; see `switch_on`). `progress(t)` is called
     between chunks of steps. Returns new (N, 3) arrays.
     """
     pos = np.array(pos, dtype=np.float64).reshape(-1, 3)
@@ -76,6 +96,10 @@ def integrate_orbits(potential, pos, vel, t0, t1, dt, progress=None, chunks=50,
         raise ValueError(f"pos has shape {pos.shape} but vel has shape {vel.shape}")
     if not (math.isfinite(dt) and dt > 0):
         raise ValueError(f"dt={dt!r}: must be a finite number > 0")
+    if switch_on_law not in SWITCH_ON_LAWS:
+        raise ValueError(f"switch_on_law={switch_on_law!r}: must be one of "
+                         f"{', '.join(SWITCH_ON_LAWS)}")
+    law = SWITCH_ON_LAWS.index(switch_on_law)
     span = float(t1) - float(t0)
     nsteps = max(1, math.ceil(abs(span) / dt - 1e-9)) if span != 0 else 0
     step = span / nsteps if nsteps else 0.0
@@ -89,7 +113,7 @@ def integrate_orbits(potential, pos, vel, t0, t1, dt, progress=None, chunks=50,
         flags, disk_p, halo_p, spiral_p, cn = potential.kernel_args()
         both = np.concatenate([flags, np.array([False, False, flags[2]])])
         _leapfrog(x, y, z, vx, vy, vz, t0 + done * step, step, k, kick, float(t0),
-                  float(spiral_ramp), both, disk_p, halo_p, spiral_p, cn)
+                  float(spiral_ramp), law, both, disk_p, halo_p, spiral_p, cn)
         done += k
         if progress is not None:
             progress(t0 + done * step)
