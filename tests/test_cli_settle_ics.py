@@ -11,6 +11,8 @@ from galsph import cli
 from galsph.experiments.disk_ics import make_disk_ics
 from galsph.experiments.settle import run_settle
 from galsph.io import read_dataset
+from galsph.potentials import NAMED_POTENTIALS, named_potential
+from galsph.potentials.orbits import SWITCH_ON_LAWS
 
 GALSPH = Path(sys.executable).parent / "galsph"
 VOLATILE = {"created", "wall_time_s"}
@@ -40,6 +42,25 @@ def test_settle_and_ics_match_the_stage_functions(settled_file, tmp_path):
     expected = make_disk_ics(settled, seed=9, two_phase=True, disk_mass=2e9)
     xr.testing.assert_allclose(ics, expected)
     assert stable(ics.attrs) == stable(expected.attrs)
+
+
+def test_settle_potential_variant_and_switch_on(tmp_path):
+    out = tmp_path / "c11.nc"
+    assert cli.main(["settle", "--n", "50", "--t-settle", "10", "--potential", "corotation11",
+                     "--switch-on", "linear", "--no-progress", "--out", str(out)]) == 0
+    ds = read_dataset(out)
+    direct = run_settle(50, t_settle=10.0, switch_on="linear",
+                        potential={**named_potential("corotation11"), "spiral": True})
+    xr.testing.assert_allclose(ds, direct)
+    assert stable(ds.attrs) == stable(direct.attrs)
+    assert ds.attrs["switch_on"] == "linear" and ds.attrs["spiral_ramp"] == 10.0
+    assert ds.attrs["corotation_radius_kpc"] == pytest.approx(10.94, abs=0.01)
+    # the command line offers every variant and law the stages know
+    for potential in NAMED_POTENTIALS:
+        for law in SWITCH_ON_LAWS:
+            args = cli.build_parser().parse_args(["settle", "--n", "2", "--out", "s.nc",
+                                                  "--potential", potential, "--switch-on", law])
+            assert (args.potential, args.switch_on) == (potential, law)
 
 
 def test_subprocess_help_and_one_bad_value(tmp_path):
@@ -72,6 +93,8 @@ def bad_run(args, capsys, tmp_path):
     (["--n-arms", "0"], "--n-arms 0"),
     (["--seed", "-1"], "--seed -1"),
     (["--threads", "0"], "--threads 0"),
+    (["--switch-on", "cubic"], "--switch-on: invalid choice: 'cubic'"),
+    (["--potential", "corotation8"], "--potential: invalid choice: 'corotation8'"),
 ])
 def test_settle_bad_input(tmp_path, capsys, change, named):
     out = tmp_path / "out" / "s.nc"

@@ -337,18 +337,24 @@ def _add_settle(subparsers):
     p.add_argument("--out", required=True, metavar="SETTLED.nc", help="output netCDF file")
     p.add_argument("--seed", type=int, default=1, help="random seed (default 1)")
     p.add_argument("--t-settle", type=float, metavar="MYR",
-                   help="settling time (default: two circular orbits at the middle radius, "
-                   "387 Myr for the thesis potential)")
+                   help="settling time (default 330 Myr, 1.7 circular orbits at 7.5 kpc)")
     p.add_argument("--spiral-ramp", type=float, metavar="MYR",
-                   help="time over which the spiral grows to full strength (default: one "
-                   "circular orbit at the middle radius; 0: at once)")
+                   help="time over which the spiral grows to full strength (default: the "
+                   "whole settling time, so that it is full at t = 0; 0: at once)")
+    p.add_argument("--switch-on", choices=["linear", "quintic"], default=None,
+                   help="how the spiral's amplitude grows over --spiral-ramp: quintic "
+                   "(Dehnen 2000, smooth at both ends; default) or linear")
     p.add_argument("--dt", type=float, default=1.0, metavar="MYR",
                    help="leapfrog step (default 1 Myr)")
     p.add_argument("--r-in", type=float, default=5.0, metavar="KPC", help="inner radius (5)")
     p.add_argument("--r-out", type=float, default=10.0, metavar="KPC", help="outer radius (10)")
     p.add_argument("--n-arms", type=int, metavar="N", help="spiral arms (thesis: 4; Fig 4.8: 2)")
-    p.add_argument("--halo", action=argparse.BooleanOptionalAction, default=True,
-                   help="include the halo of eq 4.11 (default: yes)")
+    p.add_argument("--potential", choices=["printed", "corotation11"], default="printed",
+                   help="named variant: printed (thesis Section 4.3 as printed, corotation "
+                   "13.1 kpc; default) or corotation11 (Phantom's constants, corotation 10.9 "
+                   "kpc, no halo)")
+    p.add_argument("--halo", action=argparse.BooleanOptionalAction, default=None,
+                   help="include the halo of eq 4.11 (default: as the --potential has it)")
     p.add_argument("--spiral", action=argparse.BooleanOptionalAction, default=True,
                    help="include the spiral of eq 4.12 (default: yes)")
     p.add_argument("--threads", type=int, metavar="N", help="numba threads")
@@ -378,13 +384,17 @@ def _run_settle(args):
     from galsph.errors import InputError
     from galsph.experiments.settle import run_settle
     from galsph.io import write_dataset
+    from galsph.potentials import named_potential
 
-    potential = {"halo": args.halo, "spiral": args.spiral}
+    potential = {**named_potential(args.potential), "spiral": args.spiral}
+    if args.halo is not None:
+        potential["halo"] = args.halo
     if args.n_arms is not None:
         potential["n_arms"] = args.n_arms
     try:
+        options = {} if args.switch_on is None else {"switch_on": args.switch_on}
         ds = run_settle(args.n, seed=args.seed, t_settle=args.t_settle,
-                        spiral_ramp=args.spiral_ramp, dt=args.dt,
+                        spiral_ramp=args.spiral_ramp, dt=args.dt, **options,
                         r_in=args.r_in, r_out=args.r_out, potential=potential,
                         threads=args.threads,
                         progress=sys.stderr.isatty() if args.progress is None else args.progress)

@@ -6,6 +6,7 @@ import xarray as xr
 import yaml
 
 from galsph.errors import InputError
+from galsph.analysis.radial_profile import ring_metrics
 from galsph.experiments.settle import run_settle
 from galsph.potentials import GalacticPotential
 
@@ -56,13 +57,45 @@ def test_no_settling_gives_circular_orbits_uniform_in_area():
     np.testing.assert_allclose(speed, GalacticPotential().circular_velocity(r))
 
 
-def test_default_time_is_two_orbits_at_the_middle_radius():
+def test_default_time_is_a_couple_of_orbits_at_the_middle_radius():
     ds = run_settle(2, t_settle=None, dt=50.0)
-    assert ds.attrs["t_settle"] == pytest.approx(2 * GalacticPotential().orbital_period(7.5))
-    assert 380 < ds.attrs["t_settle"] < 395
+    assert ds.attrs["t_settle"] == 330.0
+    assert 1.6 < ds.attrs["t_settle"] / GalacticPotential().orbital_period(7.5) < 1.8
     two = run_settle(2, t_settle=0.0, potential={"n_arms": 2, "halo": False})
     assert yaml.safe_load(two.attrs["potential"])["n_arms"] == 2
     assert two.attrs["corotation_radius_kpc"] == pytest.approx(11.2, abs=0.1)
+
+
+def test_default_switch_on_is_quintic_over_the_whole_settling_time():
+    ds = run_settle(2, t_settle=None, dt=50.0)
+    assert ds.attrs["switch_on"] == "quintic"
+    assert ds.attrs["spiral_ramp"] == ds.attrs["t_settle"]
+
+
+@pytest.fixture(scope="module")
+def radial_structure():
+    """Radial rms/mean of Sigma(R) (6-9.5 kpc) of 4e4 test particles settled the default way
+    and the way galsph did before issue 21 (a linear ramp over one orbit, then one orbit at full
+    strength)."""
+    out = {}
+    orbit = float(GalacticPotential().orbital_period(7.5))
+    for name, options in (("default", {}),
+                          ("before", {"switch_on": "linear", "spiral_ramp": orbit,
+                                      "t_settle": 2 * orbit})):
+        ds = run_settle(40000, seed=2, **options)
+        out[name] = ring_metrics(ds["x"].values, ds["y"].values,
+                                 np.ones(40000))["radial_rms_over_mean_6_9p5"]
+    return out
+
+
+def test_default_settling_leaves_no_radial_rings(radial_structure):
+    """Orbits near the 4:1 resonance (7.6 kpc) do not settle: the longer the particles feel the
+    full spiral, the more their crossing orbits bunch into radial rings, which the cold gas then
+    collapses into (issue 21). Switched on smoothly until t = 0, Sigma(R) stays within Poisson
+    noise (~0.045 at 4e4 particles) plus the arms' own radial imprint; the old settling gave
+    three times as much structure (1e5 particles: 0.161 against 0.056 for Phantom's way)."""
+    assert radial_structure["default"] < 0.08
+    assert radial_structure["before"] > 0.12
 
 
 @pytest.mark.parametrize("kwargs, named", [
@@ -76,6 +109,8 @@ def test_default_time_is_two_orbits_at_the_middle_radius():
     ({"n": 10, "potential": {"n_arms": 0}}, "n_arms"),
     ({"n": 10, "potential": {"arms": 2}}, "arms"),
     ({"n": 10, "potential": {"disk": False, "halo": False}}, "disk or the halo"),
+    ({"n": 10, "switch_on": "cubic"}, "switch_on='cubic'"),
+    ({"n": 10, "t_settle": 50.0, "spiral_ramp": 60.0}, "spiral_ramp=60.0"),
 ])
 def test_bad_input(kwargs, named):
     with pytest.raises(InputError, match=named.replace(".", r"\.").replace("(", r"\(")):
