@@ -79,6 +79,10 @@ ics:
     # particles beside T50 (1e5); the contrast and peak density at 100 Myr against N.
     - {name: conv-T50-n25000, n: 25000, temperature: 50}
     - {name: conv-T50-n50000, n: 50000, temperature: 50}
+    # The 50 K disk in the potential with Phantom's constants (corotation 10.9 kpc, the thesis's
+    # stated ~11 kpc; galsph.potentials.NAMED_POTENTIALS), beside Phantom's own run of it in
+    # results/figures/disk_rings.png.
+    - {name: T50-corotation11, n: 100000, temperature: 50, potential: corotation11}
 disk:
   # The SPH disk runs (Sections 4.5-4.6, 6.1) at 1e5 particles, a tenth of the thesis's 1e6:
   # enough to show the spiral shocks, the temperature dependence of the arm contrast and the
@@ -101,6 +105,8 @@ disk:
     - {name: conv-T50-n25000, ics: conv-T50-n25000, temperature: 50, t_end: 100, snapshot_every: 10}
     - {name: conv-T50-n50000, ics: conv-T50-n50000, temperature: 50, t_end: 100, snapshot_every: 10}
     - {name: T50-tracks, ics: T50, temperature: 50, t_end: 120, snapshot_every: 2}
+    - {name: T50-corotation11, ics: T50-corotation11, temperature: 50, t_end: 260,
+       snapshot_every: 20}
 # Thesis Chapter 3 (Table 3.1, Figs 3.1-3.16) at 1e4 particles per run (the thesis: 2e5, and
 # 2e6 / 3e6 for the fractals); one seed (config/thesis.yaml runs three: the scatter between
 # realisations); the slope against N for two scenes at 5e3, 1e4 and 2e4. All keys:

@@ -90,14 +90,20 @@ if len(ICS_SETS) < len(ICS["sets"]):
 N_ARMS = 4  # thesis Section 4.3; a set may ask for another number (Fig 4.8: 2)
 
 
-def settled_path(n, n_arms=N_ARMS):
-    return f"results/settle/n{int(n)}_arms{int(n_arms)}.nc"
+POTENTIAL = "printed"  # the named potential variant a set settles in unless it names one
+
+
+def settled_path(n, n_arms=N_ARMS, potential=POTENTIAL):
+    """results/settle/n<N>_arms<K>.nc, with _<potential> before .nc for a variant other than the
+    printed one (galsph.potentials.NAMED_POTENTIALS)."""
+    tail = "" if potential == POTENTIAL else f"_{potential}"
+    return f"results/settle/n{int(n)}_arms{int(n_arms)}{tail}.nc"
 
 
 def ics_settled(wildcards):
     """The settled file that the initial conditions `wildcards.name` start from."""
     s = ICS_SETS[wildcards.name]
-    return settled_path(s["n"], s.get("n_arms", N_ARMS))
+    return settled_path(s["n"], s.get("n_arms", N_ARMS), s.get("potential", POTENTIAL))
 
 
 def ics_options(wildcards):
@@ -406,6 +412,7 @@ def ch4_targets():
     if DISK_RUNS:
         targets.append("results/tables/disk_summary.csv")
         targets.append("results/tables/ch4_thesis_comparison.csv")
+        targets.append("results/figures/disk_rings.png")
     if CH4_CONVERGENCE:
         targets.append("results/figures/ch4_convergence.png")
     if "two_phase" in CH4_ROLES and "t50" in CH4_ROLES:

@@ -12,6 +12,8 @@ results/tables/disk_summary.csv        one row per disk run: contrast, shock off
 results/tables/ch6_two_phase.csv       the Section 6.2 findings beside ours
 results/tables/ch4_thesis_comparison.csv  the findings of Chapter 4 and Section 6.2, ours beside
 results/figures/ch4_convergence.png|csv   contrast and peak density against N and CPU time
+results/figures/disk_rings.png|csv     rings or arms: Sigma(R) measures of every snapshot of every
+                                       disk run against time, beside Phantom's 50 K disks
 
 Config `chapter4.runs` names the disk run (config disk.runs) of each role (t50: the 50 K run,
 tracks: the run with frequent snapshots, ...); each figure takes the snapshots of its roles
@@ -157,3 +159,21 @@ rule ch4_convergence:
         "python -m galsph.plots.ch4 ch4_convergence --snapshots {input}"
         " --benchmarks-dir {params.benchmarks} --run-threads {params.disk_threads}"
         " --threads {threads} --out {output.png} > {log} 2>&1"
+
+
+rule disk_rings:
+    input:
+        [disk_snapshot(n, t) for n, run in DISK_RUNS.items() for t in disk_times(run)],
+    output:
+        png="results/figures/disk_rings.png",
+        csv="results/figures/disk_rings.csv",
+    log:
+        "logs/figures/disk_rings.log",
+    benchmark:
+        "logs/figures/disk_rings.benchmark.tsv",
+    threads: 1
+    resources:
+        mem_mb=CH4["mem_mb"],
+        runtime=CH4["runtime"],
+    shell:
+        "python -m galsph.plots.disk_rings --snapshots {input} --out {output.png} > {log} 2>&1"

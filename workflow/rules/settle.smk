@@ -1,7 +1,8 @@
 """Test-particle settling and SPH initial conditions of the disk (thesis Section 4.5), with the
 potential and settling figures of Chapter 4 (Figs 4.1, 4.2).
 
-results/settle/n<N>_arms<K>.nc   test particles settled in the K-armed potential (galsph settle)
+results/settle/n<N>_arms<K>[_<potential>].nc   test particles settled in the K-armed potential
+                                 (galsph settle; _corotation11: that named variant)
 results/ics/<name>.nc            3D SPH initial conditions of config `ics.sets` (galsph ics)
 results/figures/fig4_1.png|csv   disk + 10 x spiral potential (Fig 4.1)
 results/figures/fig4_2.png|csv   settled test particles (Fig 4.2)
@@ -10,15 +11,18 @@ results/tables/potential.csv     the numbers Sections 4.3-4.5 quote about the po
 
 rule settle:
     output:
-        "results/settle/n{n}_arms{arms}.nc",
+        "results/settle/n{n}_arms{arms}{variant}.nc",
     log:
-        "logs/settle/n{n}_arms{arms}.log",
+        "logs/settle/n{n}_arms{arms}{variant}.log",
     benchmark:
-        "logs/settle/n{n}_arms{arms}.benchmark.tsv"
+        "logs/settle/n{n}_arms{arms}{variant}.benchmark.tsv"
     wildcard_constraints:
         n=r"\d+",
         arms=r"\d+",
+        variant=r"(_corotation11)?",
     params:
+        potential=lambda wildcards: wildcards.variant.lstrip("_") or POTENTIAL,
+        switch_on=SETTLE["switch_on"],
         seed=SETTLE["seed"],
         dt=SETTLE["dt"],
         t_settle=(f"--t-settle {SETTLE['t_settle']}" if SETTLE["t_settle"] is not None
@@ -31,6 +35,7 @@ rule settle:
         runtime=SETTLE["runtime"],
     shell:
         "galsph settle --n {wildcards.n} --n-arms {wildcards.arms} --seed {params.seed}"
+        " --potential {params.potential} --switch-on {params.switch_on}"
         " --dt {params.dt} {params.t_settle} {params.spiral_ramp} --threads {threads}"
         " --no-progress"
         " --out {output} > {log} 2>&1"

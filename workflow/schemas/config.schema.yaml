@@ -40,15 +40,19 @@ properties:
       seed: {type: integer, minimum: 0, default: 1, description: random seed of the positions}
       dt: {type: number, exclusiveMinimum: 0, default: 1.0, description: leapfrog step (Myr)}
       t_settle:
-        description: settling time (Myr); null means two circular orbits at 7.5 kpc (387 Myr)
+        description: settling time (Myr); null means 330 Myr (1.7 circular orbits at 7.5 kpc)
         type: [number, "null"]
         minimum: 0
         default: null
       spiral_ramp:
-        description: time over which the spiral grows to full strength (Myr); null means one orbit at 7.5 kpc
+        description: time over which the spiral grows to full strength (Myr); null means the whole settling time
         type: [number, "null"]
         minimum: 0
         default: null
+      switch_on:
+        description: how the spiral's amplitude grows over spiral_ramp (quintic is Dehnen's 2000 smooth switch)
+        enum: [linear, quintic]
+        default: quintic
       threads: {type: integer, minimum: 1, default: 2, description: numba threads per run}
       mem_mb: {type: integer, minimum: 1, default: 2000, description: memory per run (MB)}
       runtime: {type: integer, minimum: 1, default: 60, description: wall time per run (minutes)}
@@ -506,6 +510,10 @@ $defs:
       two_phase: {const: true, description: half the particles at 100 K, half at 1e4 K}
       disk_mass: {type: number, exclusiveMinimum: 0, description: "Msun (default 5e8; 1e9 two-phase)"}
       n_arms: {type: integer, minimum: 1, description: spiral arms (default 4)}
+      potential:
+        description: named potential variant to settle in (galsph.potentials.NAMED_POTENTIALS)
+        enum: [printed, corotation11]
+        default: printed
   numbers:
     type: array
     minItems: 1
