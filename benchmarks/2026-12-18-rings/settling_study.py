@@ -38,7 +38,7 @@ TWO_ORBITS = 2 * float(GalacticPotential().orbital_period(7.5))  # 386.9 Myr
 COROTATION11 = named_potential("corotation11")  # orbital period 216.3 Myr at 7.5 kpc
 # name: (switch-on law, ramp Myr, settling time Myr, ics options, potential overrides)
 VARIANTS = {
-    "linear194-full194": ("linear", 194.0, None, {}, {}),       # main before issue 21
+    "linear194-full194": ("linear", 194.0, TWO_ORBITS, {}, {}),  # main before issue 21
     "instant-full388": ("linear", 0.0, 388.0, {}, {}),          # the thesis's words
     "none": ("linear", 0.0, 0.0, {}, {}),                       # circular orbits
     "linear314-full16": ("linear", 314.0, 330.0, {}, {}),       # the issue's lead
@@ -47,7 +47,7 @@ VARIANTS = {
     "quintic194-full16": ("quintic", 194.0, 210.0, {}, {}),
     "quintic388-full16": ("quintic", 388.0, 404.0, {}, {}),
     "quintic314-full194": ("quintic", 314.0, 508.0, {}, {}),
-    "linear194-full194-nodisp": ("linear", 194.0, None, {"dispersion": 0.0}, {}),
+    "linear194-full194-nodisp": ("linear", 194.0, TWO_ORBITS, {"dispersion": 0.0}, {}),
     "quintic387-full0": ("quintic", TWO_ORBITS, TWO_ORBITS, {}, {}),
     "quintic330-full0": ("quintic", 330.0, 330.0, {}, {}),  # the new default
     "quintic330-full0-nodisp": ("quintic", 330.0, 330.0, {"dispersion": 0.0}, {}),
@@ -74,9 +74,8 @@ def run_variant(name, t_end, threads):
     out.mkdir(parents=True, exist_ok=True)
     settled_file = out / "settled.nc"
     if not settled_file.exists():
-        ramp_v = ramp if t_settle is None else min(ramp, t_settle)
-        ds = run_settle(100000, seed=1, t_settle=t_settle, spiral_ramp=ramp_v, switch_on=law,
-                        potential=pot or None, threads=threads)
+        ds = run_settle(100000, seed=1, t_settle=t_settle, spiral_ramp=min(ramp, t_settle),
+                        switch_on=law, potential=pot or None, threads=threads)
         write_dataset(ds, settled_file)
     settled = read_dataset(settled_file)
     stats = settled_stats(settled)

@@ -92,9 +92,9 @@ def plot_rings(table, profiles, out):
     measures = (("radial_max_over_min_6_9p5", "radial max/min of $\\Sigma(R)$, 6-9.5 kpc"),
                 ("gap_depth", "deepest gap / lower peak"),
                 ("A4_6_9p5", "m = 4 amplitude $A_4$, 6-9.5 kpc"))
-    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     runs = [r for r in dict.fromkeys(table["run"]) if not r.startswith("phantom-")]
-    colour = {r: colours[i % len(colours)] for i, r in enumerate(runs)}
+    cmap = plt.get_cmap("tab20")
+    colour = {r: cmap(i % cmap.N) for i, r in enumerate(runs)}
     colour.update({"phantom-printed": "k", "phantom-corotation11": "0.55"})
     for ax, (col, label) in zip(axes[0], measures):
         for run, g in table.groupby("run", sort=False):
