@@ -13,7 +13,7 @@ the whole settling time), smooth at both ends. What matters is that the particle
 the full spiral long before t = 0 (issue 21, benchmarks/2026-12-18-rings/): orbits near the
 4:1 resonance (7.6 kpc) never settle in this strong spiral, and the longer the particles move
 in it at full strength, the more their crossing orbits bunch into radial rings (Sigma(R)
-rms/mean at t = 0: 0.06 after the default, 0.16 after the earlier linear ramp over one orbit
+rms/mean at t = 0: 0.05 after the default, 0.16 after the earlier linear ramp over one orbit
 plus one orbit at full strength, 0.24 after this quintic ramp plus one orbit at full strength),
 which the cold gas then collapses into rings on either side of the resonance (50 K, 1e5: radial
 max/min of Sigma(R) 7 at 160 Myr and a gap of 0.3 between ring peaks, against Phantom's 2.2 and
