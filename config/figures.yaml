@@ -558,6 +558,9 @@ extras:
   - id: ch4_convergence
     output: results/figures/ch4_convergence.png
     description: "Chapter 4: arm contrast and peak density against particle number and CPU time"
+  - id: disk_rings
+    output: results/figures/disk_rings.png
+    description: "Chapters 4-6: rings or arms, the Sigma(R) measures of every disk run against time, beside Phantom's 50 K disks"
   - id: ch6_two_phase
     output: results/tables/ch6_two_phase.csv
     description: "Section 6.2: the two-phase disk's findings beside ours"

@@ -161,7 +161,7 @@ rule ch4_convergence:
         " --threads {threads} --out {output.png} > {log} 2>&1"
 
 
-rule disk_rings:
+rule ch4_disk_rings:
     input:
         [disk_snapshot(n, t) for n, run in DISK_RUNS.items() for t in disk_times(run)],
     output:
