@@ -31,7 +31,7 @@ def test_phantom_gap_measures_are_reproduced_from_its_profiles():
         p1, p2, gap = gap_measures(radius, s)
         matched += (p1 == pytest.approx(want["peak1_R"]) and p2 == pytest.approx(want["peak2_R"])
                     and gap == pytest.approx(want["gap_depth"], abs=3e-3))
-    assert matched >= 26  # of 28; the two others are nearly flat profiles (t = 0, 80 Myr)
+    assert matched >= 26  # of 28; in the two others near-equal peaks compete
 
 
 def test_uniform_disk_has_a_flat_profile_and_no_arms():

@@ -92,7 +92,7 @@ def test_default_settling_leaves_no_radial_rings(radial_structure):
     """Orbits near the 4:1 resonance (7.6 kpc) do not settle: the longer the particles feel the
     full spiral, the more their crossing orbits bunch into radial rings, which the cold gas then
     collapses into (issue 21). Switched on smoothly until t = 0, Sigma(R) stays within Poisson
-    noise (~0.045 at 4e4 particles) plus the arms' own radial imprint; the old settling gave
+    noise (~0.035 at 4e4 particles) plus the arms' own radial imprint; the old settling gave
     three times as much structure (1e5 particles: 0.161 against 0.056 for Phantom's way)."""
     assert radial_structure["default"] < 0.08
     assert radial_structure["before"] > 0.12

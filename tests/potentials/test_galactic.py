@@ -228,3 +228,18 @@ def test_components_build_alone():
     assert LogarithmicDisk(v0=200).phi(0.0, 0.0, 0.0) == pytest.approx(0.0)
     assert CoxGomezSpiral(n_arms=2).parameters()["n_arms"] == 2
     assert np.all(np.isfinite(CoxGomezSpiral().acceleration(0.0, 0.0, 0.3)))
+
+
+def test_named_potentials_and_their_names():
+    from galsph.potentials import NAMED_POTENTIALS, named_potential, potential_name
+
+    for name in NAMED_POTENTIALS:
+        assert potential_name(GalacticPotential(**named_potential(name))) == name
+    assert potential_name(GalacticPotential(n_arms=2)) == "printed"  # Fig 4.8's two arms
+    assert potential_name(GalacticPotential(v0=200.0)) is None
+    c11 = GalacticPotential(**named_potential("corotation11"))
+    assert c11.halo is None and c11.disk.v0 == 214.9
+    assert c11.corotation_radius() == pytest.approx(10.94, abs=0.01)  # the thesis's "~11 kpc"
+    assert GalacticPotential().corotation_radius() == pytest.approx(13.08, abs=0.01)
+    with pytest.raises(ValueError, match="corotation8"):
+        named_potential("corotation8")

@@ -18,7 +18,8 @@ galsph run and Phantom's can be set side by side:
 
 These reproduce Phantom's metrics.csv from its snapshots and sigma_R.csv
 (tests/analysis/test_radial_profile.py); the peak rule is inferred from that file, which it
-matches in 26 of 28 rows (the two others are nearly flat profiles, t = 0 and 80 Myr).
+matches in 26 of 28 rows (in the two others, corotation11 at 0 Myr and printed at 80 Myr,
+near-equal peaks compete and the rule picks another pair).
 """
 import math
 from pathlib import Path

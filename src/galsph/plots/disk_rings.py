@@ -16,7 +16,6 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-import yaml
 
 from ..analysis.radial_profile import METRICS, phantom_reference, ring_metrics, \
     surface_density_profile
@@ -24,12 +23,13 @@ from ..errors import InputError
 from .common import pyplot, save_png, write_csv
 
 PHANTOM_TEMPERATURE = 50.0  # K
-PROFILE_TIMES = (100.0, 160.0, 200.0, 260.0)  # Myr, Sigma(R) panels (where a run reaches them)
+PROFILE_TIMES = (160.0, 200.0, 260.0)  # Myr, Sigma(R) panels (where a run reaches them)
 
 
 def snapshot_rings(path):
     """(row, (R, Sigma)) of one disk snapshot: the ring measures with the run's name, time,
     temperature, number of arms and potential variant."""
+    from ..analysis.pattern import snapshot_potential, snapshot_time
     from ..io import read_dataset
     from ..potentials import potential_name
 
@@ -37,16 +37,16 @@ def snapshot_rings(path):
     for name in ("x", "y", "mass"):
         if name not in ds:
             raise InputError(f"{path}: not a disk snapshot (no variable {name!r})")
-    config = yaml.safe_load(ds.attrs.get("config", "{}")) or {}
-    pot = config.get("potential") or {}
+    pot = snapshot_potential(ds)
     x, y, mass = ds["x"].values, ds["y"].values, ds["mass"].values
     row = {"source": "galsph", "run": Path(path).parent.name,
-           "time_myr": round(float(ds.attrs.get("time", np.nan)), 6),
+           "time_myr": round(snapshot_time(ds), 6),
            "n_particles": int(ds.sizes["particle"]),
            "temperature_k": (np.nan if int(ds.attrs.get("two_phase", 0))
                              else float(ds.attrs.get("temperature_k", np.nan))),
            "two_phase": int(ds.attrs.get("two_phase", 0)),
-           "n_arms": int(pot.get("n_arms", 4)), "potential": potential_name(pot) or "other",
+           "n_arms": pot.spiral.n_arms if pot.spiral is not None else 0,
+           "potential": potential_name(pot) or "other",
            **ring_metrics(x, y, mass)}
     return row, surface_density_profile(x, y, mass)
 
@@ -105,7 +105,7 @@ def plot_rings(table, profiles, out):
         ax.set_ylabel(label)
     axes[0, 0].legend(fontsize=7, ncol=2)
     matched = table[(table["source"] == "galsph") & table.apply(matches_phantom, axis=1)]
-    for ax, t in zip(axes[1], PROFILE_TIMES[1:]):
+    for ax, t in zip(axes[1], PROFILE_TIMES):
         for run in dict.fromkeys(matched["run"]):
             pot = matched.loc[matched["run"] == run, "potential"].iloc[0]
             for key, style in ((("galsph", run, t), "-"), (("phantom", f"phantom-{pot}", t), "--")):

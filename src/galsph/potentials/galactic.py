@@ -544,14 +544,13 @@ def named_potential(name):
     return dict(NAMED_POTENTIALS[name])
 
 
-def potential_name(parameters):
-    """The NAMED_POTENTIALS variant whose GalacticPotential has these `parameters()` (None if
-    none has); the spiral's number of arms may differ (Fig 4.8 runs two)."""
-    params = {k: (list(v) if isinstance(v, (list, tuple)) else v) for k, v in parameters.items()}
+def potential_name(potential):
+    """The NAMED_POTENTIALS variant that the GalacticPotential `potential` is (None if none);
+    the spiral's number of arms may differ (Fig 4.8 runs two)."""
+    def shape(params):
+        return {k: v for k, v in params.items() if k != "n_arms"}
+
     for name, overrides in NAMED_POTENTIALS.items():
-        want = GalacticPotential(**overrides).parameters()
-        want = {k: (list(v) if isinstance(v, (list, tuple)) else v) for k, v in want.items()}
-        if {k: v for k, v in params.items() if k != "n_arms"} == {
-                k: v for k, v in want.items() if k != "n_arms"}:
+        if shape(potential.parameters()) == shape(GalacticPotential(**overrides).parameters()):
             return name
     return None
