@@ -3,12 +3,18 @@
 The 50 K disk of Chapter 4 at 1e5 particles (settled with the spiral ramp, as `galsph settle`
 and `galsph ics` make it), run to 100 Myr three ways:
 
-  total     the default: force criterion dt = 0.25 sqrt(h/|a|) on the total acceleration;
-  hydro     force_criterion="hydro": the same criterion on the SPH acceleration only;
-  leaf16    the default with leaf_size 16: a change of the order of summation only, meant as
+  total     force criterion dt = 0.25 sqrt(h/|a|) on the total acceleration (the disk's default
+            until the hydro criterion replaced it);
+  hydro     force_criterion="hydro": the same criterion on the SPH acceleration only (now the
+            disk's default, `experiments.disk.FORCE_CRITERION`);
+  leaf16    total with leaf_size 16: a change of the order of summation only, meant as
             the noise floor of round-off grown by the dynamics.  Measured: it matches `total`
             to ~1e-15 in every statistic, so over 100 Myr these statistics do not amplify
             round-off, and the differences of `hydro` (0.1-0.4%) are its own.
+
+Run twice: `disk_timestep_study.csv` with the settling before the rings issue (one orbit of
+linear ramp, one at full strength), `disk_timestep_study_quintic_settling.csv` with today's
+(the quintic switch-on over 330 Myr).
 
 Written: one CSV row per run (updates, wall time, L_z drift, Sigma(R) ring measure, density
 percentiles, and the L1 difference of Sigma(R) from `total`).
@@ -41,8 +47,9 @@ def main(out):
     numba.set_num_threads(THREADS)
     ics = make_disk_ics(run_settle(N, threads=THREADS), temperature=50.0, threads=THREADS)
     rows, profiles = [], {}
-    for name, options in (("total", {}), ("hydro", {"force_criterion": "hydro"}),
-                          ("leaf16", {"leaf_size": 16})):
+    for name, options in (("total", {"force_criterion": "total"}),
+                          ("hydro", {"force_criterion": "hydro"}),
+                          ("leaf16", {"force_criterion": "total", "leaf_size": 16})):
         sim, _ = setup_disk(ics, temperature=50.0, snapshot_every=T_END, **options)
         sim.advance_to(0.0)
         lz0 = angular_momentum_z(sim)

@@ -748,9 +748,9 @@ def _add_disk(subparsers):
     p.add_argument("--alpha", type=float, metavar="A", help="viscosity alpha (default 1)")
     p.add_argument("--courant", type=float, metavar="C", help="Courant factor (default 0.3)")
     p.add_argument("--force-criterion", choices=["total", "hydro"],
-                   help="acceleration in the step criterion 0.25 sqrt(h/|a|): total (default) or "
-                   "the SPH one alone, so that the galactic field does not set the step (about "
-                   "30%% fewer updates; benchmarks/2026-12-18-amd-epyc-2vcpu/)")
+                   help="acceleration in the step criterion 0.25 sqrt(h/|a|): the SPH one alone "
+                   "(hydro, default: the galactic field does not set the step, about 30%% fewer "
+                   "updates) or SPH + field (total; benchmarks/2026-12-18-amd-epyc-2vcpu/)")
     _add_long_run_options(p)
     p.set_defaults(run=_run_disk, parser=p)
 

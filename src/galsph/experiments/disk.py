@@ -35,6 +35,13 @@ log = logging.getLogger(__name__)
 DISK_UNITS = {"length": "kpc", "velocity": "km s-1", "mass": "Msun", "density": "Msun pc-3",
               "energy": "km2 s-2", "time": "Myr"}
 DT_MAX_MYR = 2.0  # upper bound on the largest block step
+# The step criterion 0.25 sqrt(h/|a|) takes the SPH acceleration alone: with the galactic field in
+# |a| the field sets two thirds of the steps (0.5 Myr, ~450 per revolution) where the orbit needs
+# no more than DT_MAX_MYR.  On the 50 K disk (1e5 particles, 100 Myr) that costs 33% fewer
+# updates and changes Sigma(R), its max/min and the density percentiles by < 1%; the price is a
+# drift of total L_z of ~1e-3 per orbit in an axisymmetric field, from pair forces between
+# particles on different block steps (README, "disk timestep"; tests/sph/test_integrator.py).
+FORCE_CRITERION = "hydro"
 SNAPSHOT_NAME = "snapshot_{:07.2f}Myr.nc"
 
 
@@ -104,7 +111,8 @@ def setup_disk(ics, temperature=None, two_phase=False, snapshot_every=10.0, pote
             raise InputError(f"initial conditions lack the variable {name!r}")
     temp = temperatures(ics, temperature, two_phase)
     steps = math.ceil(snapshot_every / DT_MAX_MYR - 1e-9)
-    options = {"scheme": "sph", "alpha": 1.0, "integrator": "leapfrog"}
+    options = {"scheme": "sph", "alpha": 1.0, "integrator": "leapfrog",
+               "force_criterion": FORCE_CRITERION}
     options.update({k: v for k, v in sph_options.items() if v is not None})
     try:
         params = SPHParameters(ndim=3, eos="isothermal",
