@@ -181,6 +181,7 @@ def test_results_independent_of_thread_count(scheme):
         numba.set_num_threads(before)
     assert runs[0].n_evaluations == runs[1].n_evaluations > 2
     assert np.unique(runs[0].bin).size > 1  # block steps in use
+    assert runs[0].n_woken == runs[1].n_woken > 0  # and the wake-up limiter
     for name in PER_PARTICLE:
         assert np.array_equal(getattr(runs[0], name), getattr(runs[1], name)), name
 

@@ -10,6 +10,12 @@ lengthen when the current time is a multiple of the longer step, so that steps n
 particles meet at every multiple of dt_max ("sync points", where snapshots and checkpoints are
 taken).  Time is counted in integer ticks of dt_max / 2^(max_bin + 1).
 
+The limiter also works the other way (`wake_up`, Saitoh & Makino 2009): when a particle starts a
+step more than 2^limiter_levels times shorter than a neighbour's current step, that neighbour's
+step is cut short, to end at the next time its new, shorter step's bin is due (`wake_up`).
+Without it a particle on a long step that a shock or a blast reaches in mid-step keeps its long
+step and sleeps through the shock (a Sedov blast then loses 8% of its energy, issue 20).
+
 Between its own evaluations a particle's state is predicted linearly, y(t) = y_b + (t - t_b) k,
 from the base state y_b (positions, velocities, u, alpha) and rates k of its current step; h is
 predicted with eq 2.9 as h_b exp((t - t_h) div v / d) and then re-solved against the density when
@@ -39,7 +45,7 @@ from .density import NEED_WIDER, OK, SLACK, density_from_h, density_pass, densit
 from .eos import eos_pass
 from .forces import force_pass
 from .kernel import kernel_norms
-from .neighbours import KDTree, leaf_slices
+from .neighbours import KDTree, active_bounds, leaf_slices
 from .parameters import SPHParameters
 from .viscosity import alpha_rate
 
@@ -181,6 +187,95 @@ def rk2_update(idx, tick, ticks_per_dtmax, bins, phase, x, v, u, alpha, xb, kx, 
 
 
 @njit(cache=True, error_model="numpy")
+def wake_requests(leaves, slice_offsets, slices, depth, start, end, active, bins, x, h, signs,
+                  offsets, limiter_levels, wake):
+    """Deepest bin each particle must move to because an active neighbour has just chosen a
+    step more than 2^limiter_levels shorter (`wake`, -1 where none; active particles included).
+
+    Leaf by leaf over the listed (active) leaves and their candidate leaves: particle j of a
+    candidate leaf (seen through its image) is a neighbour when it lies within
+    2 SLACK max(h_A, h_j) of the box of the leaf's active particles (h_A their largest h),
+    a superset of the kernel's reach that the candidate lists are complete to.  Serial, so the
+    result does not depend on the thread count; only leaves whose active particles are deeper
+    than limiter_levels bins below the top are looked at.
+    """
+    first_leaf = (1 << depth) - 1
+    reach = 2.0 * SLACK
+    qlo = np.empty(3)
+    qhi = np.empty(3)
+    for c in range(leaves.shape[0]):
+        k = first_leaf + leaves[c]
+        need = -1
+        for i in range(start[k], end[k]):
+            if active[i]:
+                need = max(need, bins[i] - limiter_levels)
+        if need <= 0:
+            continue
+        hq = active_bounds(start[k], end[k], active, x, h, qlo, qhi)
+        for r in range(slice_offsets[c], slice_offsets[c + 1]):
+            kk = slices[r, 0]
+            m = slices[r, 1]
+            for j in range(start[kk], end[kk]):
+                if bins[j] >= need or wake[j] >= need:
+                    continue
+                gap2 = 0.0
+                for a in range(3):
+                    p = signs[m, a] * x[j, a] + offsets[m, a]
+                    g = max(max(qlo[a] - p, p - qhi[a]), 0.0)
+                    gap2 += g * g
+                lim = reach * max(hq, h[j])
+                if gap2 < lim * lim:
+                    wake[j] = need
+
+
+@njit(cache=True, error_model="numpy")
+def wake_up(wake, tick, tick_dt, ticks_per_dtmax, rk2, bins, phase, x, xb, kx, vb, kv, xsph, tb,
+            next_eval):
+    """Cut short the current steps of the particles with wake[j] > bins[j] (`wake_requests`).
+
+    A particle not due now moves to bin wake[j] and its step ends at that bin's next sync point
+    t' (a multiple of the new step, so steps still nest); if it would end there anyway, nothing
+    changes.  Leapfrog: the closing kick at t' spans the step's actual length (as every kick
+    does); the drift, set up at the step's start for the old length, is re-aimed from the
+    position now to the kick-drift-kick position of the shorter step, x_b + dt' (v_b +
+    dt'/2 a_b + XSPH), so the position stays continuous.  RK2: before the midpoint, the step
+    takes the deepest bin up to wake[j] whose midpoint is still ahead; after it, the step ends
+    at t' with the rates of the old midpoint (first order for that one step).  Particles due now
+    (their step starts now) just take the deeper bin.  Returns the number woken.
+    """
+    woken = 0
+    for j in range(wake.shape[0]):
+        b_new = wake[j]
+        if b_new <= bins[j]:
+            continue
+        if next_eval[j] == tick:
+            if not (rk2 and phase[j] == 1):
+                bins[j] = b_new
+            continue
+        length = ticks_per_dtmax >> b_new
+        if rk2 and phase[j] == 1:
+            while b_new > bins[j] and tb[j] + (ticks_per_dtmax >> b_new) // 2 <= tick:
+                b_new -= 1
+            t_new = tb[j] + (ticks_per_dtmax >> b_new) // 2
+        else:
+            t_new = (tick // length + 1) * length
+        if t_new >= next_eval[j]:
+            continue
+        if not rk2:
+            span = (t_new - tb[j]) * tick_dt
+            left = (t_new - tick) * tick_dt
+            gone = (tick - tb[j]) * tick_dt
+            for a in range(3):
+                target = xb[j, a] + span * (vb[j, a] + 0.5 * span * kv[j, a] + xsph[j, a])
+                kx[j, a] = (target - x[j, a]) / left
+                xb[j, a] = x[j, a] - gone * kx[j, a]
+        bins[j] = b_new
+        next_eval[j] = t_new
+        woken += 1
+    return woken
+
+
+@njit(cache=True, error_model="numpy")
 def first_bad(idx, acc, dudt, h, rho, u, adiabatic, h_min):
     """First active particle with a non-finite or unphysical value: (index, code) or (-1, 0)."""
     for k in range(idx.shape[0]):
@@ -278,6 +373,7 @@ class Simulation:
         self.particle_updates = 0
         self.n_rebuilds = 0
         self.n_recollections = 0
+        self.n_woken = 0
         self.timers = {"neighbours": 0.0, "density": 0.0, "force": 0.0, "integrate": 0.0}
 
         zeros3 = lambda: np.zeros((n, 3))  # noqa: E731
@@ -458,7 +554,7 @@ class Simulation:
                               p.eos == "adiabatic", self.h_floor)
         if bad >= 0:
             self._fail(tick, bad, BAD_VALUE[code])
-        self._advance(tick, idx, c, acc_step)
+        self._advance(tick, idx, c, acc_step, leaves, offs, slices)
         self.tick = tick
         self.n_evaluations += 1
         self.particle_updates += idx.size
@@ -469,9 +565,10 @@ class Simulation:
         self.timers["integrate"] += (t_pred - t_start) + (t_end - t_force)
         return idx.size
 
-    def _advance(self, tick, idx, c, acc_step):
+    def _advance(self, tick, idx, c, acc_step, leaves, offs, slices):
         """Choose new bins for particles starting a step (the force criterion on `acc_step`),
-        then apply the integrator update."""
+        wake their neighbours on much longer steps (the candidate lists `leaves`, `offs`,
+        `slices` of this evaluation), then apply the integrator update."""
         p = self.params
         if p.integrator == "rk2":
             starting = idx[self.phase[idx] == 0]
@@ -488,6 +585,17 @@ class Simulation:
                            f"dt_max/2^{p.max_bin} = {p.dt_max / 2 ** p.max_bin:.3g}")
             global_bin = int(w.max()) if p.timestepping == "global" else -1
             set_bins(starting, tick, self.ticks_per_dtmax, wanted, self.bin, global_bin)
+            if p.wake_up and p.timestepping == "individual":
+                kind, lo, hi, signs, offsets = self.box.arrays()
+                wake = np.full(self.n, -1, dtype=np.int64)
+                active = self.next_eval == tick
+                wake_requests(leaves, offs, slices, self.tree.depth, self.tree.start,
+                              self.tree.end, active, self.bin, self.x, self.h, signs, offsets,
+                              p.limiter_levels, wake)
+                self.n_woken += wake_up(wake, tick, self.tick_dt, self.ticks_per_dtmax,
+                                        p.integrator == "rk2", self.bin, self.phase, self.x,
+                                        self.xb, self.kx, self.vb, self.kv, self.xsph, self.tb,
+                                        self.next_eval)
         if p.integrator == "rk2":
             rk2_update(idx, tick, self.ticks_per_dtmax, self.bin, self.phase, self.x, self.v,
                        self.u, self.alpha, self.xb, self.kx, self.vb, self.kv, self.ub, self.ku,
@@ -555,7 +663,7 @@ class Simulation:
         arrays["tree_diagonals_at_build"] = self.tree.diagonals_at_build
         attrs = {"t0": self.t0, "tick": self.tick, "n_evaluations": self.n_evaluations,
                  "particle_updates": self.particle_updates, "n_rebuilds": self.n_rebuilds,
-                 "n_recollections": self.n_recollections,
+                 "n_recollections": self.n_recollections, "n_woken": self.n_woken,
                  "h_floor": self.h_floor}
         return arrays, attrs
 
@@ -599,6 +707,7 @@ class Simulation:
         sim.particle_updates = int(attrs["particle_updates"])
         sim.n_rebuilds = int(attrs["n_rebuilds"])
         sim.n_recollections = int(attrs["n_recollections"])
+        sim.n_woken = int(attrs.get("n_woken", 0))  # checkpoints from before the wake-up
         sim.h_floor = float(attrs["h_floor"])
         sim.timers = {"neighbours": 0.0, "density": 0.0, "force": 0.0, "integrate": 0.0}
         for name in PER_PARTICLE:

@@ -50,6 +50,9 @@ class SPHParameters:
       dt_max          largest timestep; output times must be multiples of it
       max_bin         deepest block level n (20, Section 2.1)
       limiter_levels  a particle's step is at most 2^limiter_levels times its neighbours' smallest
+      wake_up         also cut short the step of a particle whose neighbour has just started a
+                      step more than 2^limiter_levels times shorter (Saitoh & Makino 2009), so
+                      that gas a shock reaches in mid-step does not sleep through it
       rebuild_growth  rebuild the tree once its leaf boxes have grown by this fraction on average
                       (shear spreads leaves; a bulk motion does not)
       leaf_size       particles per tree leaf
@@ -80,6 +83,7 @@ class SPHParameters:
     dt_max: float = 0.1
     max_bin: int = 20
     limiter_levels: int = 2
+    wake_up: bool = True
     rebuild_growth: float = 0.25
     leaf_size: int = 32
     h_min: float | None = None
