@@ -196,8 +196,8 @@ def wake_requests(leaves, slice_offsets, slices, depth, start, end, active, bins
     candidate leaf (seen through its image) is a neighbour when it lies within
     2 SLACK max(h_A, h_j) of the box of the leaf's active particles (h_A their largest h),
     a superset of the kernel's reach that the candidate lists are complete to.  Serial, so the
-    result does not depend on the thread count; only leaves whose active particles are deeper
-    than limiter_levels bins below the top are looked at.
+    result does not depend on the thread count; only leaves with an active particle more than
+    limiter_levels bins deep can ask anything of their neighbours, and only they are looked at.
     """
     first_leaf = (1 << depth) - 1
     reach = 2.0 * SLACK
