@@ -24,8 +24,8 @@ import numba
 import numpy as np
 import pandas as pd
 
-from galsph.experiments.sedov import (radial_profile, sedov_profile, sedov_radius,
-                                      sedov_simulation, shock_radius)
+from galsph.experiments.sedov import (sedov_profile, sedov_radius, sedov_simulation,
+                                      shell_density, shock_radius)
 
 HERE = Path(__file__).parent
 TIMES = (0.01, 0.02, 0.03, 0.05)
@@ -58,7 +58,7 @@ def main(sides):
             start = time.perf_counter()
             for t in TIMES:
                 sim.advance_to(t)
-                prof = radial_profile(sim, EDGES)
+                prof = shell_density(sim, EDGES)
                 exact = analytic_shells(t)
                 inside = EDGES[1:] < 1.2 * sedov_radius(t)
                 rows.append({"n": sim.n, "run": name, "t": t,

@@ -94,7 +94,7 @@ def sedov_simulation(n_side, energy=1.0, jitter=0.05, seed=1, hfact=1.2, **sph_o
                       h=np.full(n, h))
 
 
-def radial_profile(sim, edges):
+def shell_density(sim, edges):
     """Mean density of the particles in each radial shell about the centre."""
     r = np.linalg.norm(sim.x - 0.5, axis=1)
     total, _ = np.histogram(r, edges, weights=sim.rho)
@@ -105,6 +105,6 @@ def radial_profile(sim, edges):
 def shock_radius(sim, bins=60):
     """Radius of the peak of the shell-averaged density (the shock, smoothed over ~2h)."""
     edges = np.linspace(0.0, 0.5, bins + 1)
-    prof = radial_profile(sim, edges)
+    prof = shell_density(sim, edges)
     k = int(np.nanargmax(prof))
     return 0.5 * (edges[k] + edges[k + 1])

@@ -252,12 +252,12 @@ def wake_up(wake, tick, tick_dt, ticks_per_dtmax, rk2, bins, phase, x, xb, kx, v
             if not (rk2 and phase[j] == 1):
                 bins[j] = b_new
             continue
-        length = ticks_per_dtmax >> b_new
         if rk2 and phase[j] == 1:
             while b_new > bins[j] and tb[j] + (ticks_per_dtmax >> b_new) // 2 <= tick:
                 b_new -= 1
             t_new = tb[j] + (ticks_per_dtmax >> b_new) // 2
         else:
+            length = ticks_per_dtmax >> b_new
             t_new = (tick // length + 1) * length
         if t_new >= next_eval[j]:
             continue
@@ -554,7 +554,7 @@ class Simulation:
                               p.eos == "adiabatic", self.h_floor)
         if bad >= 0:
             self._fail(tick, bad, BAD_VALUE[code])
-        self._advance(tick, idx, c, acc_step, leaves, offs, slices)
+        self._advance(tick, idx, active, c, acc_step, leaves, offs, slices)
         self.tick = tick
         self.n_evaluations += 1
         self.particle_updates += idx.size
@@ -565,10 +565,11 @@ class Simulation:
         self.timers["integrate"] += (t_pred - t_start) + (t_end - t_force)
         return idx.size
 
-    def _advance(self, tick, idx, c, acc_step, leaves, offs, slices):
-        """Choose new bins for particles starting a step (the force criterion on `acc_step`),
-        wake their neighbours on much longer steps (the candidate lists `leaves`, `offs`,
-        `slices` of this evaluation), then apply the integrator update."""
+    def _advance(self, tick, idx, active, c, acc_step, leaves, offs, slices):
+        """Choose new bins for the particles starting a step among the active ones (`idx`, the
+        mask `active`; the force criterion on `acc_step`), wake their neighbours on much longer
+        steps (the candidate lists `leaves`, `offs`, `slices` of this evaluation), then apply
+        the integrator update."""
         p = self.params
         if p.integrator == "rk2":
             starting = idx[self.phase[idx] == 0]
@@ -588,7 +589,6 @@ class Simulation:
             if p.wake_up and p.timestepping == "individual":
                 kind, lo, hi, signs, offsets = self.box.arrays()
                 wake = np.full(self.n, -1, dtype=np.int64)
-                active = self.next_eval == tick
                 wake_requests(leaves, offs, slices, self.tree.depth, self.tree.start,
                               self.tree.end, active, self.bin, self.x, self.h, signs, offsets,
                               p.limiter_levels, wake)
