@@ -8,7 +8,6 @@ engine guard exits with status 1. Heavy modules are imported inside the subcomma
 import argparse
 import logging
 import math
-import os
 import sys
 from pathlib import Path
 
@@ -29,18 +28,34 @@ _KINDS = {".nc": "a netCDF file", ".csv": "a CSV table", ".png": "a PNG figure",
 
 
 def _checked_output(parser, path, suffix=".nc", flag="--out"):
-    """Fail unless `path` ends in `suffix` and its directory exists or can be created."""
+    """Fail unless `path` ends in `suffix` and a file can be created there (tried: `probe`)."""
     out = Path(path)
     if out.suffix != suffix:
         parser.error(f"{flag} {path}: the output must be {_KINDS[suffix]} ending in {suffix}")
     if out.is_dir():
         parser.error(f"{flag} {path}: is a directory")
-    parent = out.parent.absolute()
-    while not parent.exists():
-        parent = parent.parent
-    if not parent.is_dir() or not os.access(parent, os.W_OK | os.X_OK):
-        parser.error(f"{flag} {path}: cannot create files under {parent}")
+    _probe(parser, flag, out)
     return out
+
+
+def _checked_out_dir(parser, path, flag="--out-dir"):
+    """Fail unless `path` is a folder, or can be made one, in which files can be created."""
+    out = Path(path)
+    if out.exists() and not out.is_dir():
+        parser.error(f"{flag} {path}: exists and is not a folder")
+    _probe(parser, flag, out)
+    return out
+
+
+def _probe(parser, flag, path):
+    """Create and remove a temporary file where `path` will be written, or fail with one line."""
+    from galsph.errors import InputError
+    from galsph.io import probe_writable
+
+    try:
+        probe_writable(path)
+    except InputError as err:
+        parser.error(f"{flag} {err}")
 
 
 def _with_yaml(argv, path, parser):
@@ -530,14 +545,7 @@ def _run_ch3_run(args):
     if args.settle_segments < 1:
         p.error(f"--settle-segments {args.settle_segments}: must be >= 1")
     _finite_number(p, "--checkpoint-every", args.checkpoint_every, 0.0)
-    out = Path(args.out_dir)
-    if out.exists() and not out.is_dir():
-        p.error(f"--out-dir {args.out_dir}: exists and is not a folder")
-    parent = out.absolute().parent
-    while not parent.exists():
-        parent = parent.parent
-    if not os.access(parent, os.W_OK | os.X_OK):
-        p.error(f"--out-dir {args.out_dir}: cannot create folders under {parent}")
+    out = _checked_out_dir(p, args.out_dir)
     _set_threads(p, args.threads)
 
     from galsph.errors import InputError, SimulationError
@@ -764,9 +772,7 @@ def _run_disk(args):
     _finite_number(p, "--checkpoint-every", args.checkpoint_every, 0.0)
     if not Path(args.ics).is_file():
         p.error(f"--ics {args.ics}: no such file")
-    out_dir = Path(args.out_dir)
-    if out_dir.exists() and not out_dir.is_dir():
-        p.error(f"--out-dir {args.out_dir}: is not a folder")
+    out_dir = _checked_out_dir(p, args.out_dir)
     _set_threads(p, args.threads)
 
     from galsph.errors import InputError, SimulationError
@@ -1084,4 +1090,13 @@ def main(argv=None):
     args = parser.parse_args(argv)
     if getattr(args, "config_yaml", None):
         args = parser.parse_args(_with_yaml(argv, args.config_yaml, args.parser))
-    return args.run(args)
+    from galsph.errors import InputError
+
+    try:
+        return args.run(args)
+    except InputError as err:  # found by a stage function after the subcommand's own checks
+        args.parser.error(str(err))
+    except OSError as err:  # a write failed during the run: a full disk, a quota, a lost folder
+        where = f"{err.filename}: " if err.filename else ""
+        print(f"galsph: error: {where}{err.strerror or err}", file=sys.stderr)
+        return 1

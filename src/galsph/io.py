@@ -121,16 +121,72 @@ def write_dataset(ds, path):
     return Path(path)
 
 
-def read_dataset(path):
-    """Open a netCDF dataset fully into memory; InputError if missing or unreadable."""
+def read_dataset(path, expected=None, variables=(), attrs=()):
+    """Open a netCDF dataset fully into memory; InputError if missing or unreadable, or (with
+    `expected`, what the caller needs, in words) if it lacks any of `variables` or `attrs`."""
     path = Path(path)
     if not path.is_file():
         raise InputError(f"no such file: {path}")
     try:
         with xr.open_dataset(path, engine="netcdf4") as ds:
-            return ds.load()
+            ds = ds.load()
     except Exception as exc:  # netCDF4 raises OSError, ValueError, RuntimeError...
         raise InputError(f"{path} is not a readable netCDF dataset ({exc})") from None
+    if expected is not None:
+        require(ds, path, expected, variables, attrs)
+    return ds
+
+
+# what each galsph dataset is, by its `experiment` attribute
+DATASET_KINDS = {
+    "disk_ics": "disk initial conditions (galsph ics)",
+    "settle": "a settled test-particle disk (galsph settle)",
+    "disk": "a disk snapshot (galsph disk)",
+    "h2": "an H2 post-processing result (galsph h2)",
+    "h2-parcel": "an H2 parcel integration (galsph h2-parcel)",
+    "clumps": "a cloud catalogue (galsph clumps)",
+    "shocktube": "a shock-tube result (galsph shocktube)",
+    "chapter3": "a Chapter 3 snapshot (galsph ch3-run)",
+    "synthetic-disk": "a synthetic disk (galsph.chem.synthetic)",
+}
+
+
+def describe_dataset(ds):
+    """What a dataset looks like, in words: the galsph product that wrote it, or its variables."""
+    kind = DATASET_KINDS.get(str(ds.attrs.get("experiment", "")))
+    if kind is not None:
+        return kind
+    names = sorted(map(str, ds.data_vars))
+    shown = ", ".join(names[:6]) + (", ..." if len(names) > 6 else "")
+    return f"a netCDF file with variables {shown}" if names else "a netCDF file with no variables"
+
+
+def require(ds, path, expected, variables=(), attrs=()):
+    """InputError unless dataset `ds` (read from `path`) has the variables and attributes that
+    the caller will read: the message names what is missing and what the file looks like."""
+    missing = [f"variable {v!r}" for v in variables if v not in ds.variables]
+    missing += [f"attribute {a!r}" for a in attrs if a not in ds.attrs]
+    if missing:
+        raise InputError(f"{path} is not {expected}: it lacks {', '.join(missing)} "
+                         f"(it looks like {describe_dataset(ds)})")
+
+
+def probe_writable(path):
+    """InputError unless files can be created where `path` (a file or a folder, existing or to
+    be made) will go: a temporary file is created and removed in the nearest existing folder
+    at or above it, so that an unwritable output fails before the computation, not after."""
+    path = Path(path).absolute()
+    folder = path if path.is_dir() else path.parent
+    while not folder.exists():
+        folder = folder.parent
+    if not folder.is_dir():
+        raise InputError(f"{path}: {folder} is not a folder")
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=".galsph-probe.", dir=folder)
+        os.close(fd)
+        os.unlink(tmp)
+    except OSError as exc:
+        raise InputError(f"{path}: cannot create files under {folder} ({exc.strerror})") from None
 
 
 def as_dataset(ds_or_path, what):
