@@ -3,6 +3,9 @@ description: >
   galsph workflow configuration. snakemake.utils.validate fills the defaults given here.
 type: object
 additionalProperties: false
+# every number anywhere in the configuration is finite: YAML's .nan passes every bound
+# (nan < 0 and nan > 0 are both false), and .inf passes any minimum (see $defs/finite)
+$ref: "#/$defs/finite"
 properties:
   profile:
     description: the name of this configuration (default, smoke, thesis), shown on the report page
@@ -70,8 +73,8 @@ properties:
     additionalProperties: false
     properties:
       seed: {type: integer, minimum: 0, default: 1, description: random seed of z, v, phases}
-      scale_height: {type: number, exclusiveMinimum: 0, default: 0.1, description: Gaussian sigma of z (kpc)}
-      dispersion: {type: number, minimum: 0, default: 0.025, description: of the orbital speed}
+      scale_height: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.1, description: Gaussian sigma of z (kpc)}
+      dispersion: {type: number, minimum: 0, maximum: 1, default: 0.025, description: of the orbital speed}
       threads: {type: integer, minimum: 1, default: 2, description: neighbour-search threads}
       mem_mb: {type: integer, minimum: 1, default: 4000, description: memory per set (MB)}
       runtime: {type: integer, minimum: 1, default: 60, description: wall time per set (minutes)}
@@ -106,7 +109,7 @@ properties:
           properties:
             name: {type: string, pattern: "^[A-Za-z0-9_.-]+$"}
             ics: {type: string, description: "initial conditions: results/ics/<ics>.nc"}
-            temperature: {type: number, exclusiveMinimum: 0, description: "K, single phase"}
+            temperature: {type: number, exclusiveMinimum: 0, maximum: 1.0e+8, description: "K, single phase"}
             two_phase: {type: boolean, description: "keep the two phases of the ICs (Section 6.1)"}
             t_end: {type: number, exclusiveMinimum: 0, description: end time (Myr)}
             snapshot_every: {type: number, exclusiveMinimum: 0, description: snapshot interval (Myr)}
@@ -212,7 +215,7 @@ properties:
           n_sizes: {type: integer, minimum: 2, default: 15}
           max_regions: {type: integer, minimum: 1, default: 50}
           min_particles: {type: integer, minimum: 2, default: 10}
-          los_step: {type: number, exclusiveMinimum: 0, default: 10, description: "Fig 3.10 angle step (degrees)"}
+          los_step: {type: number, exclusiveMinimum: 0, maximum: 90, default: 10, description: "Fig 3.10 angle step (degrees)"}
           fit_min_h: {type: number, exclusiveMinimum: 0, default: 2.0, description: "slope fit from this many median h of the shocked gas"}
           fit_max: {type: number, exclusiveMinimum: 0, default: 0.5, description: slope fit up to this size}
       mass_loading:
@@ -252,7 +255,7 @@ properties:
         default: {}
         additionalProperties: false
         properties:
-          recombination_efficiency: {type: number, minimum: 0, default: 0.3, description: "S of R_gr = 2.2e-18 S T^0.5"}
+          recombination_efficiency: {type: number, minimum: 0, maximum: 1, default: 0.3, description: "S of R_gr = 2.2e-18 S T^0.5"}
           zeta_cr: {type: number, minimum: 0, default: 6.0e-18, description: "cosmic-ray rate (s^-1)"}
           zeta_diss0: {type: number, exclusiveMinimum: 0, default: 4.17e-11, description: "unshielded photodissociation rate (s^-1)"}
           dust: {type: boolean, default: true, description: "exp(-3.74 A_V), A_V = N_H / 1.87e21 cm^-2"}
@@ -308,7 +311,7 @@ properties:
                 column_time: {enum: [previous, current, midpoint]}
                 substeps: {type: integer, minimum: 1}
                 scale_height_cell: {type: number, exclusiveMinimum: 0}
-                recombination_efficiency: {type: number, minimum: 0}
+                recombination_efficiency: {type: number, minimum: 0, maximum: 1}
       resolution_runs:
         description: runs of one temperature at several N (the H2 fraction against N)
         type: array
@@ -496,6 +499,19 @@ properties:
             items: {type: number}
             default: [-10.0, 10.0, -10.0, 10.0]
 $defs:
+  finite:
+    # Refuses .nan, .inf and -.inf at any depth of the configuration. No JSON-schema bound
+    # catches NaN (every comparison with it is false), so this matches what is NOT a finite
+    # number: a NaN satisfies both `minimum: 0` and `exclusiveMaximum: 0`, which no real
+    # number does, and an infinity lies beyond the largest double.
+    description: no NaN or infinity anywhere
+    not:
+      anyOf:
+        - {type: number, minimum: 0, exclusiveMaximum: 0}
+        - {type: number, exclusiveMinimum: 1.7976931348623157e+308}
+        - {type: number, exclusiveMaximum: -1.7976931348623157e+308}
+    items: {$ref: "#/$defs/finite"}
+    additionalProperties: {$ref: "#/$defs/finite"}
   ics_set:
     type: object
     additionalProperties: false
@@ -506,10 +522,10 @@ $defs:
     properties:
       name: {type: string, pattern: "^[A-Za-z0-9.-]+$", description: file name of the set}
       n: {type: integer, minimum: 2, description: number of particles}
-      temperature: {type: number, exclusiveMinimum: 0, description: one temperature (K)}
+      temperature: {type: number, exclusiveMinimum: 0, maximum: 1.0e+8, description: one temperature (K)}
       two_phase: {const: true, description: half the particles at 100 K, half at 1e4 K}
       disk_mass: {type: number, exclusiveMinimum: 0, description: "Msun (default 5e8; 1e9 two-phase)"}
-      n_arms: {type: integer, minimum: 1, description: spiral arms (default 4)}
+      n_arms: {type: integer, minimum: 1, maximum: 16, description: spiral arms (default 4)}
       potential:
         description: named potential variant to settle in (galsph.potentials.NAMED_POTENTIALS)
         enum: [printed, corotation11]
