@@ -105,7 +105,11 @@ def snapshot_potential(ds):
         config = yaml.safe_load(ds.attrs.get("config", "")) or {}
     except yaml.YAMLError:
         raise InputError("snapshot: its `config` attribute is not YAML") from None
+    if not isinstance(config, dict):
+        raise InputError("snapshot: its `config` attribute is not a YAML mapping")
     options = config.get("potential") or {}
+    if not isinstance(options, dict):
+        raise InputError("snapshot: the `potential` of its `config` is not a mapping")
     try:
         return GalacticPotential(**options)
     except (TypeError, ValueError) as exc:

@@ -15,6 +15,7 @@ from ..analysis.penetration import (THRESHOLD, crossed_fraction, penetrated_laye
                                     penetration_count)
 from ..analysis.shocks import l1_density_error, shock_state, smoothed_profile
 from ..errors import InputError
+from ..io import read_dataset
 from .shocktube import shocktube_lattice
 
 SCHEMES = ("sph", "xsph", "asph", "axsph")
@@ -56,6 +57,33 @@ TABLES = {  # lattice, thesis values, the thesis's columns in order
     "table2.3": ("offset", THESIS_TABLE_2_3, ("v0=1 alpha=0", "v0=1 alpha=1", "v0=5 alpha=0",
                                               "v0=5 alpha=1")),
 }
+
+
+# What the tables and figures read from the runs (this module and galsph.plots.ch2): the
+# attributes of a run, then the variables of a final snapshot and of a history.
+SNAPSHOT_KIND = "a shock-tube snapshot (galsph shocktube --out)"
+HISTORY_KIND = "a shock-tube history (galsph shocktube --history)"
+RUN_ATTRS = ("scheme", "lattice", "eos", "v0", "resolution", "t_end", "sph_alpha",
+             "sph_epsilon", "sph_source_factor", "sph_integrator", "sph_courant",
+             "sph_force_factor", "sph_gamma")
+SNAPSHOT_VARIABLES = ("particle", "x", "y", "z", "vx", "mass", "rho", "h", "alpha", "stream",
+                      "boundary")
+SNAPSHOT_ATTRS = RUN_ATTRS + ("time", "sound_speed", "n_particles", "particle_updates",
+                              "wall_time_s", "cpu_time_s", "threads")
+HISTORY_VARIABLES = ("time", "alpha_max", "crossed_fraction", "penetration_distance",
+                     "rho_shock")
+HISTORY_ATTRS = RUN_ATTRS
+
+
+def read_snapshot(path):
+    """The final snapshot of a `galsph shocktube` run; InputError if it is missing, unreadable
+    or lacks what the Chapter 2 products read (SNAPSHOT_VARIABLES, SNAPSHOT_ATTRS)."""
+    return read_dataset(path, SNAPSHOT_KIND, SNAPSHOT_VARIABLES, SNAPSHOT_ATTRS)
+
+
+def read_history(path):
+    """The history of a `galsph shocktube --history` run, checked as read_snapshot is."""
+    return read_dataset(path, HISTORY_KIND, HISTORY_VARIABLES, HISTORY_ATTRS)
 
 
 def free_streaming_layers(resolution, v0t):

@@ -47,7 +47,7 @@ from ..analysis.dispersion import dispersion_curve
 from ..errors import InputError
 from ..ics.clumps import lattice_in_box, nested_clumps, uniform_clumps
 from ..ics.fractals import THESIS_FRACTALS, fractal_particles
-from ..io import provenance, snapshot_dataset
+from ..io import provenance, read_dataset, snapshot_dataset
 from ..parallel import set_threads
 from ..potentials.sinusoid import SinusoidalPotential
 from ..sph import Box, Simulation, SPHParameters
@@ -341,6 +341,16 @@ def thesis_particles(scene):
 
 SHOCK_TOLERANCE = 0.1
 SELECTIONS = ("energy", "density")
+# what measure_dispersion reads from every snapshot of a run (t = 0 included)
+SNAPSHOT_KIND = "a Chapter 3 snapshot (galsph ch3-run)"
+SNAPSHOT_VARIABLES = ("particle", "x", "y", "z", "vx", "vy", "vz", "mass", "rho", "h")
+SNAPSHOT_ATTRS = ("scene", "seed", "n_particles", "time", "v0", "box_kinds", "box_lo", "box_hi")
+
+
+def read_snapshot(path):
+    """One snapshot of a `galsph ch3-run` folder; InputError if it is missing, unreadable or
+    lacks what measure_dispersion reads (SNAPSHOT_VARIABLES, SNAPSHOT_ATTRS)."""
+    return read_dataset(path, SNAPSHOT_KIND, SNAPSHOT_VARIABLES, SNAPSHOT_ATTRS)
 
 
 def specific_energy(ds):

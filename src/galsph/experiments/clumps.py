@@ -47,6 +47,7 @@ Choices (the thesis leaves them open, or says them in passing)
   spiral every clump is interarm (False).
 """
 import math
+from pathlib import Path
 
 import numpy as np
 import xarray as xr
@@ -56,7 +57,7 @@ from ..analysis import clumps as finders
 from ..analysis import maps
 from ..analysis.pattern import snapshot_potential
 from ..errors import InputError
-from ..io import as_dataset, provenance
+from ..io import as_dataset, provenance, read_dataset, require
 
 METHODS = ("cf1", "cf2")
 DEFAULT_THRESHOLD = {"cf1": 100.0, "cf2": 1e-3}
@@ -66,6 +67,32 @@ ARM_AZIMUTHS = 360
 ARM_DEFINITION = ("spiral potential at the clump centre (z = 0, snapshot time) below its "
                   "azimuthal mean at that radius")
 TIME_ATOL = 1e-6  # Myr
+# what cloud_catalogue reads: from the H2 dataset, and from the disk snapshot
+H2_KIND = "an H2 post-processing result (galsph h2)"
+H2_VARIABLES = ("h2_fraction", "time", "particle")
+SNAPSHOT_KIND = "a disk snapshot (galsph disk)"
+SNAPSHOT_VARIABLES = ("particle", "x", "y", "vx", "vy", "vz", "mass", "h")
+SNAPSHOT_ATTRS = ("time",)
+
+
+def read_h2(h2, what="h2"):
+    """The H2 dataset of `galsph h2` (a Dataset, or the path of one), checked for what
+    cloud_catalogue reads (H2_VARIABLES); InputError naming what is missing."""
+    if isinstance(h2, (str, Path)):
+        return read_dataset(h2, H2_KIND, H2_VARIABLES)
+    ds = as_dataset(h2, what)
+    require(ds, what, H2_KIND, H2_VARIABLES)
+    return ds
+
+
+def read_snapshot(snapshot, what="snapshot"):
+    """The disk snapshot (a Dataset, or the path of one), checked for what cloud_catalogue
+    reads (SNAPSHOT_VARIABLES, SNAPSHOT_ATTRS); InputError naming what is missing."""
+    if isinstance(snapshot, (str, Path)):
+        return read_dataset(snapshot, SNAPSHOT_KIND, SNAPSHOT_VARIABLES, SNAPSHOT_ATTRS)
+    ds = as_dataset(snapshot, what)
+    require(ds, what, SNAPSHOT_KIND, SNAPSHOT_VARIABLES, SNAPSHOT_ATTRS)
+    return ds
 
 
 def h2_time_index(h2, t_myr):
@@ -101,13 +128,9 @@ def threshold_msun_per_cell(method, threshold, cell_pc):
 
 
 def _frame(h2, snap, time_myr):
-    """The snapshot's arrays in id order with f at its time; the checks of the module."""
-    for v in ("x", "y", "vx", "vy", "vz", "mass", "h"):
-        if v not in snap:
-            raise InputError(f"snapshot: not a disk snapshot (lacks {v})")
-    if "particle" not in snap.coords:
-        raise InputError("snapshot: not a disk snapshot (no particle coordinate)")
-    if "h2_fraction" not in h2 or "time" not in h2.coords or "particle" not in h2.coords:
+    """The snapshot's arrays in id order with f at its time; the checks of the module (`h2`
+    and `snap` have been through read_h2 and read_snapshot)."""
+    if h2["h2_fraction"].dims != ("time", "particle"):
         raise InputError("h2: not an H2 dataset (needs h2_fraction on time x particle)")
     t_snap = float(snap.attrs.get("time", np.nan))
     if time_myr is None:
@@ -221,8 +244,8 @@ def cloud_catalogue(h2, snapshot, method, time_myr=None, extent=(-10.0, 10.0, -1
                          f"({THRESHOLD_UNITS[method]})")
     x0, y0, cell, nx, ny = grid_of(extent, cell_pc)
     cell_pc = float(cell_pc)
-    h2 = as_dataset(h2, "h2")
-    snap = as_dataset(snapshot, "snapshot")
+    h2 = read_h2(h2)
+    snap = read_snapshot(snapshot)
     fr = _frame(h2, snap, time_myr)
     grid_extent = (x0, x0 + nx * cell, y0, y0 + ny * cell)
     m_h2 = fr["mass"] * fr["f"]

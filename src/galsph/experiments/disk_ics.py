@@ -22,7 +22,7 @@ import yaml
 
 from ..errors import InputError
 from ..ics.disk import add_dispersion, gaussian_heights, smoothing_lengths, two_phase_split
-from ..io import provenance
+from ..io import describe_dataset, provenance
 from ..units import MSUN_KPC3_IN_MSUN_PC3
 
 log = logging.getLogger(__name__)
@@ -50,14 +50,17 @@ def _positive(name, value, what):
 
 def check_settled(settled):
     """Raise InputError unless `settled` is a settle-stage dataset usable for initial conditions."""
-    if not isinstance(settled, xr.Dataset) or "particle" not in settled.dims:
-        raise InputError("the settled dataset has no `particle` dimension")
+    if not isinstance(settled, xr.Dataset):
+        raise InputError(f"the settled dataset is a {type(settled).__name__}, not a Dataset")
+    looks = f"it looks like {describe_dataset(settled)}"
+    if "particle" not in settled.dims:
+        raise InputError(f"the settled dataset has no `particle` dimension ({looks})")
     if settled.attrs.get("experiment") != "settle":
         raise InputError("the settled dataset was not written by the settle stage "
-                         f"(experiment={settled.attrs.get('experiment')!r})")
+                         f"(experiment={settled.attrs.get('experiment')!r}: {looks})")
     for name in SETTLED_VARIABLES:
         if name not in settled:
-            raise InputError(f"the settled dataset lacks the variable {name!r}")
+            raise InputError(f"the settled dataset lacks the variable {name!r} ({looks})")
         values = settled[name].values
         if values.shape != (settled.sizes["particle"],) or not np.all(np.isfinite(values)):
             raise InputError(f"the settled variable {name!r} is not a finite value per particle")

@@ -27,7 +27,7 @@ from .. import units
 from ..chem import columns as chem_columns
 from ..chem import h2 as chem
 from ..errors import InputError
-from ..io import provenance
+from ..io import describe_dataset, provenance
 from ..parallel import set_threads
 
 log = logging.getLogger(__name__)
@@ -61,6 +61,40 @@ def snapshot_series(run_dir):
     return found
 
 
+SNAPSHOT_KIND = "a disk snapshot (galsph disk)"
+
+
+def _missing(ds):
+    """What of REQUIRED (and the particle coordinate) dataset `ds` lacks."""
+    missing = [v for v in REQUIRED if v not in ds]
+    return missing + ([] if "particle" in ds.coords else ["the particle coordinate"])
+
+
+def _not_a_snapshot(path, ds, missing):
+    return InputError(f"{path} is not {SNAPSHOT_KIND}: it lacks {', '.join(missing)} "
+                      f"(it looks like {describe_dataset(ds)})")
+
+
+def check_series(series):
+    """InputError unless every snapshot of `series` (snapshot_series) can be opened and holds
+    the variables the post-processing reads (REQUIRED): checked on the files' headers, before
+    anything is computed, so that a bad last snapshot does not stop a long run at its end."""
+    for _, path in series:
+        try:
+            with xr.open_dataset(path, engine="netcdf4") as ds:
+                missing = _missing(ds)
+                if missing:
+                    raise _not_a_snapshot(path, ds, missing)
+                rho_units = ds["rho"].attrs.get("units", "Msun pc-3")
+                if rho_units not in DENSITY_TO_G_CM3:
+                    raise InputError(f"{path}: rho in {rho_units!r}; expected one of "
+                                     f"{', '.join(DENSITY_TO_G_CM3)}")
+        except InputError:
+            raise
+        except Exception as exc:  # netCDF4 raises OSError, ValueError, RuntimeError...
+            raise InputError(f"{path} is not a readable netCDF dataset ({exc})") from None
+
+
 def _read_variables(path):
     """The variables of a snapshot that the post-processing needs, loaded (the velocities and
     the rest are skipped: reading is most of the cost); InputError if unreadable."""
@@ -79,11 +113,9 @@ def read_frame(path, ids=None):
     """The arrays of one snapshot, in particle-id order: x y z h (kpc), mass (Msun), rho (g cm-3),
     temperature (K), phase, ids; checked against `ids` (those of the first frame)."""
     ds = _read_variables(path)
-    missing = [v for v in REQUIRED if v not in ds]
+    missing = _missing(ds)
     if missing:
-        raise InputError(f"{path}: not a disk snapshot (lacks {', '.join(missing)})")
-    if "particle" not in ds.coords:
-        raise InputError(f"{path}: not a disk snapshot (no particle coordinate)")
+        raise _not_a_snapshot(path, ds, missing)
     ds = ds.sortby("particle")
     rho_units = ds["rho"].attrs.get("units", "Msun pc-3")
     if rho_units not in DENSITY_TO_G_CM3:
@@ -167,6 +199,7 @@ def post_process(run_dir, disk_mass_factor=1.0, photodissociation_factor=1.0, pa
                                  photodissociation_factor=factor_g)
     set_threads(threads)
     series = snapshot_series(run_dir)
+    check_series(series)
     start = _time.perf_counter()
     p = params.as_array()
     mode = chem.COLUMN_MODES[options["column_time"]]
