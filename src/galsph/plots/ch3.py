@@ -15,7 +15,6 @@ Slopes (`run_slope`): sigma of v_x against size at the scene's measurement time,
 not resolved) up to `fit_max`; the analytic curves are fitted over the rising part (see
 `analytic_slopes`).
 """
-import argparse
 import math
 import sys
 from pathlib import Path
@@ -31,8 +30,8 @@ from ..errors import InputError
 from ..experiments.chapter3 import (SOUND_SPEED, TABLE_3_1, THESIS_N, initial_particles,
                                     scene_spec, thesis_particles)
 from ..ics.fractals import THESIS_FRACTALS, fractal_dimension, fractal_particles
-from ..io import read_csv, read_dataset
-from .common import pyplot as _plt, save_png as _save, write_csv as _write_csv
+from .common import (checked_numbers, checked_output, input_errors, read_input, read_table,
+                     pyplot as _plt, save_png as _save, write_csv as _write_csv)
 
 FIT_MIN_H = 2.0
 FIT_MAX = 0.5
@@ -49,24 +48,51 @@ STYLES = {"uniform": ":", "clumps0.1": "-", "clumps0.2": "-.", "nested": "-",
 
 # --- helpers ------------------------------------------------------------------------------------
 
+# what the inputs must hold: a run (--runs) is a folder of `galsph ch3-run` snapshots, t0.000.nc
+# first; a dispersion table (--dispersion) is `galsph dispersion` output; a mass-loading table
+# (--mass-loading) is `galsph mass-loading` output
+RUN_VARIABLES = ("x", "y", "z")
+RUN_ATTRS = ("scene", "seed", "n_particles")
+COST_ATTRS = RUN_ATTRS + ("time", "particle_updates", "wall_time_s", "settle_wall_time_s",
+                          "threads")
+DISPERSION_COLUMNS = ("scene", "seed", "n_particles", "time", "component", "size", "sigma",
+                      "h_shocked")
+MASS_LOADING_COLUMNS = ("distribution", "seed", "n_particles", "cell", "size", "sigma")
+
+
 def _snapshot(run_dir, t):
-    return read_dataset(Path(run_dir) / f"t{t:.3f}.nc")
+    return read_input("--runs", Path(run_dir) / f"t{t:.3f}.nc", "chapter3",
+                      RUN_VARIABLES, RUN_ATTRS)
+
+
+def run_start(run_dir):
+    """The t = 0 snapshot of a Chapter 3 run folder; InputError unless it is one."""
+    if not Path(run_dir).is_dir():
+        raise InputError(f"--runs: {run_dir} is not a folder (a run of galsph ch3-run)")
+    return _snapshot(run_dir, 0.0)
+
+
+class _Scenes(dict):
+    """Run folders by scene; a scene with no run is an InputError naming those there are."""
+
+    def __missing__(self, scene):
+        have = ", ".join(sorted(self)) or "none"
+        raise InputError(f"--runs: no run of scene {scene} (the runs given are of {have})")
 
 
 def _runs_by_scene(run_dirs):
-    out = {}
+    out = _Scenes()
     for d in run_dirs:
-        ds = read_dataset(Path(d) / "t0.000.nc")
-        out[ds.attrs["scene"]] = Path(d)
+        out[run_start(d).attrs["scene"]] = Path(d)
     return out
 
 
 def load_dispersion(paths):
     """All dispersion tables (galsph dispersion output) in one frame."""
     if not paths:
-        return pd.DataFrame(columns=["scene", "seed", "n_particles", "time", "component",
-                                     "size", "sigma", "h_shocked"])
-    return pd.concat([read_csv(p) for p in paths], ignore_index=True)
+        return pd.DataFrame(columns=list(DISPERSION_COLUMNS))
+    return pd.concat([read_table("--dispersion", p, DISPERSION_COLUMNS) for p in paths],
+                     ignore_index=True)
 
 
 def run_slope(curve, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX):
@@ -340,8 +366,10 @@ def fig3_10(dispersion, **_):
 
 
 def _load_mass_loading(ml_paths):
-    ml = pd.concat([read_csv(p) for p in ml_paths], ignore_index=True)
-    return ml
+    if not ml_paths:
+        raise InputError("--mass-loading: give the mass-loading tables (galsph mass-loading)")
+    return pd.concat([read_table("--mass-loading", p, MASS_LOADING_COLUMNS) for p in ml_paths],
+                     ignore_index=True)
 
 
 def mass_loading_slopes(ml, fit_max=FIT_MAX, fit_min_cells=2.0):
@@ -529,7 +557,7 @@ def table3_1(runs, dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX):
     disp = load_dispersion(dispersion)
     initial = {}
     for d in runs:
-        ds = read_dataset(Path(d) / "t0.000.nc")
+        ds = run_start(d)
         spec = scene_spec(ds.attrs["scene"])
         x = np.stack([ds.x.values, ds.y.values, ds.z.values], axis=1)
         initial[(ds.attrs["scene"], int(ds.attrs["seed"]), int(ds.attrs["n_particles"]))] = \
@@ -584,7 +612,9 @@ def ch3_cost(runs):
     rows = []
     for d in runs:
         snaps = sorted(Path(d).glob("t*.nc"))
-        last = read_dataset(snaps[-1])
+        if not snaps:
+            raise InputError(f"--runs: {d} holds no snapshot t*.nc (a run of galsph ch3-run)")
+        last = read_input("--runs", snaps[-1], "chapter3", (), COST_ATTRS)
         a = last.attrs
         run_wall = a["wall_time_s"] - a["settle_wall_time_s"]
         rows.append({"scene": a["scene"], "seed": int(a["seed"]), "n_particles": int(a["n_particles"]),
@@ -679,9 +709,20 @@ FIGURES["ch3_convergence"] = ch3_convergence
 TABLES = ("table3_1", "ch3_cost", "ch3_fractals", "ch3_mass_loading")
 
 
+def check_inputs(args):
+    """Read what the product will read (the runs' t = 0 snapshots and the tables), so that bad
+    input stops before anything is computed; InputError naming the option and the file."""
+    for d in args.runs:
+        run_start(d)
+    load_dispersion(args.dispersion)
+    if args.mass_loading:
+        _load_mass_loading(args.mass_loading)
+
+
 def main(argv=None):
-    parser = argparse.ArgumentParser(prog="python -m galsph.plots.ch3",
-                                     description=__doc__.splitlines()[0])
+    from ..cli import _Parser
+
+    parser = _Parser(prog="python -m galsph.plots.ch3", description=__doc__.splitlines()[0])
     parser.add_argument("product", choices=list(FIGURES) + list(TABLES))
     parser.add_argument("--out", required=True)
     parser.add_argument("--runs", nargs="*", default=[])
@@ -693,7 +734,14 @@ def main(argv=None):
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--n-seeds", type=int, default=20)
     args = parser.parse_args(argv)
-    out = Path(args.out)
+    out = checked_output(parser, args.out, ".csv" if args.product in TABLES else ".png")
+    checked_numbers(parser, [("--fit-min-h", args.fit_min_h, 0, True),
+                             ("--fit-max", args.fit_max, 0, True),
+                             ("--n-collisions", args.n_collisions, 1, False),
+                             ("--seed", args.seed, 0, False),
+                             ("--n-seeds", args.n_seeds, 1, False)])
+    with input_errors(parser):
+        check_inputs(args)
     try:
         if args.product in TABLES:
             kwargs = {"table3_1": dict(runs=args.runs, dispersion=args.dispersion,
@@ -711,8 +759,7 @@ def main(argv=None):
             fit_min_h=args.fit_min_h, fit_max=args.fit_max, n_collisions=args.n_collisions,
             seed=args.seed)
     except (InputError, KeyError, FileNotFoundError) as err:
-        print(f"galsph.plots.ch3: error: {err}", file=sys.stderr)
-        return 2
+        parser.error(" ".join(str(err).split()))
     _write_csv(frame, out.with_suffix(".csv"))
     _save(fig, out, f"galsph {args.product}", caption)
     return 0

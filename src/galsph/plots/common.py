@@ -1,7 +1,14 @@
 """What every figure module shares: a headless pyplot, the atomic PNG write with the figure's
-caption and provenance in its metadata, and the atomic write of the CSV a figure plots."""
+caption and provenance in its metadata, the atomic write of the CSV a figure plots, and the
+command lines' checks of their inputs and outputs (`input_errors`, `checked_output`,
+`checked_numbers`, `read_input`, `read_table`)."""
+import contextlib
+from pathlib import Path
+
 from .. import __version__
-from ..io import atomic_write, command_line, git_commit, write_csv  # noqa: F401 (re-exported)
+from ..errors import InputError
+from ..io import (DATASET_KINDS, atomic_write, command_line, describe_dataset, git_commit,  # noqa: F401
+                  read_csv, read_dataset, write_csv)
 
 
 def pyplot():
@@ -23,3 +30,77 @@ def save_png(fig, path, title, description, dpi=130):
                               "Source": f"galsph {__version__} {git_commit()}",
                               "Comment": f"made by: {command_line()}"})
     pyplot().close(fig)
+
+
+# --- the command lines' checks of their inputs and outputs ---------------------------------------
+# Every figure and table command checks what it reads and where it writes before it computes:
+# bad input is one line on stderr ("galsph: error: ..."), exit status 2, and nothing written.
+
+def _one_line(text):
+    return " ".join(str(text).split())
+
+
+@contextlib.contextmanager
+def input_errors(parser, prefix=""):
+    """Run the block; an InputError raised in it becomes the parser's one-line error (exit 2)."""
+    try:
+        yield
+    except InputError as err:
+        parser.error(_one_line(f"{prefix}{err}"))
+
+
+def checked_output(parser, path, suffix, flag="--out"):
+    """`path` as a Path, once it is known to end in `suffix` and that a file can be created
+    there (a temporary file is made and removed); the parser's error otherwise."""
+    from ..cli import _checked_output
+
+    return _checked_output(parser, path, suffix, flag)
+
+
+def checked_numbers(parser, checks):
+    """Each (flag, value or values, minimum, strict) must be finite and (strictly) above its
+    minimum (None: no bound); the parser's error naming the first that is not. None values
+    (an option not given) pass."""
+    from ..cli import _finite_number
+
+    for flag, value, minimum, strict in checks:
+        if value is None:
+            continue
+        for v in (value if isinstance(value, (list, tuple)) else [value]):
+            _finite_number(parser, flag, float(v), minimum, strict)
+
+
+def read_input(flag, path, kind=None, variables=(), attrs=(), expected=None):
+    """The dataset at `path` (given as option `flag`), with the variables and attributes the
+    command reads; InputError naming the flag, the file and what is missing or what the file
+    is. `kind` is a key of io.DATASET_KINDS: the file's `experiment` attribute must be it (and
+    `expected`, the words for what is needed, defaults to its description)."""
+    expected = expected or DATASET_KINDS.get(kind, kind)
+    try:
+        ds = read_dataset(path, expected, variables, attrs)
+        if kind is not None and str(ds.attrs.get("experiment", "")) != kind:
+            raise InputError(f"{path} is not {expected} (it looks like {describe_dataset(ds)})")
+    except InputError as err:
+        raise InputError(f"{flag}: {err}") from None
+    return ds
+
+
+def read_table(flag, path, columns=(), **options):
+    """The CSV table at `path` (option `flag`) as a DataFrame; InputError naming the flag and
+    the file if it is missing, unreadable, empty or lacks one of `columns`."""
+    import pandas as pd
+
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(f"{flag}: no such file: {path}")
+    try:
+        frame = read_csv(path, **options)
+    except (OSError, UnicodeDecodeError, pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
+        raise InputError(f"{flag}: {path} is not a readable CSV table ({_one_line(exc)})"
+                         ) from None
+    missing = [c for c in columns if c not in frame.columns]
+    if missing:
+        have = ", ".join(map(str, frame.columns[:8])) or "none"
+        raise InputError(f"{flag}: {path} lacks the column{'s' if len(missing) > 1 else ''} "
+                         f"{', '.join(missing)} (it has {have})")
+    return frame
