@@ -5,11 +5,15 @@ folder and moved into place with `os.replace`.
 """
 import contextlib
 import datetime
+import errno
 import os
+import resource
 import shlex
+import shutil
 import subprocess
 import sys
 import tempfile
+import zlib
 from pathlib import Path
 
 import h5py
@@ -109,7 +113,33 @@ def atomic_write(path):
     try:
         yield tmp
         os.replace(tmp, path)
+    except (OSError, RuntimeError) as exc:
+        raise write_error(path, exc) from exc
     finally:
+        tmp.unlink(missing_ok=True)
+
+
+def write_error(path, exc):
+    """An OSError saying why `path` could not be written.  netCDF4 and HDF5 report a failed
+    write as 'NetCDF: HDF error' or 'Can't write data' and lose the system's reason, so this
+    looks for the usual ones: a file-size limit (`ulimit -f`) or a full disk."""
+    limit = resource.getrlimit(resource.RLIMIT_FSIZE)[0]
+    free = shutil.disk_usage(Path(path).parent).free
+    if getattr(exc, "errno", None) in (errno.EFBIG, errno.ENOSPC, errno.EDQUOT):
+        reason = os.strerror(exc.errno)
+    elif limit != resource.RLIM_INFINITY:
+        reason = f"File too large? (files are limited to {limit} bytes by ulimit -f; {exc})"
+    elif free < 64 * 2 ** 20:
+        reason = f"No space left on device? ({free} bytes free; {exc})"
+    else:
+        reason = str(exc)
+    return OSError(f"cannot write {path}: {reason}".replace("\n", " "))
+
+
+def remove_stale_temporaries(folder):
+    """Remove the temporary files that `atomic_write` leaves in `folder` when its process is
+    killed in mid-write; call it only while holding the folder's `run_lock`."""
+    for tmp in Path(folder).glob(".*.tmp"):
         tmp.unlink(missing_ok=True)
 
 
@@ -200,23 +230,31 @@ def as_dataset(ds_or_path, what):
 
 
 def write_checkpoint(path, arrays, attrs):
-    """Write arrays and scalar/string attributes to an HDF5 checkpoint atomically."""
+    """Write arrays and scalar/string attributes to an HDF5 checkpoint atomically, each array
+    with the CRC-32 of its bytes (checked by read_checkpoint)."""
     with atomic_write(path) as tmp, h5py.File(tmp, "w") as f:
         for name, arr in arrays.items():
-            f.create_dataset(name, data=arr)
+            arr = np.ascontiguousarray(arr)
+            f.create_dataset(name, data=arr).attrs["crc32"] = zlib.crc32(arr)
         for key, value in attrs.items():
             f.attrs[key] = value
     return Path(path)
 
 
 def read_checkpoint(path):
-    """(arrays, attrs) of a checkpoint; InputError if missing or corrupt."""
+    """(arrays, attrs) of a checkpoint; InputError if missing, unreadable or corrupt (an array
+    whose bytes do not match the CRC-32 written with it)."""
     path = Path(path)
     if not path.is_file():
         raise InputError(f"no such checkpoint: {path}")
     try:
         with h5py.File(path, "r") as f:
-            arrays = {name: f[name][()] for name in f}
+            arrays = {}
+            for name in f:
+                arrays[name] = arr = np.ascontiguousarray(f[name][()])
+                crc = f[name].attrs.get("crc32")  # absent in checkpoints older than the CRCs
+                if crc is not None and zlib.crc32(arr) != int(crc):
+                    raise ValueError(f"the bytes of {name!r} do not match their CRC-32")
             attrs = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
     except Exception as exc:
         raise InputError(f"{path} is not a readable checkpoint ({exc})") from None
@@ -230,6 +268,60 @@ def checkpoint_attrs(path):
             return {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
     except Exception as exc:
         raise InputError(f"{path} is not a readable checkpoint ({exc})") from None
+
+
+# locks this process holds: folder -> (open lock file, nesting depth)
+_HELD_LOCKS = {}
+
+
+@contextlib.contextmanager
+def run_lock(directory):
+    """Hold an exclusive lock on `directory` (created if needed) while the block runs.
+
+    A second process asking for the same folder gets InputError at once, naming the holder's
+    pid, instead of interleaving its writes with the first; the same process may nest the lock.
+    The lock is `flock` on `directory/lock`, so the kernel drops it when the holder dies
+    (a killed run never leaves a stale lock); the file is removed when the block ends.
+    """
+    import fcntl
+
+    directory = Path(directory).absolute()
+    if directory in _HELD_LOCKS:
+        f, depth = _HELD_LOCKS[directory]
+        _HELD_LOCKS[directory] = (f, depth + 1)
+        try:
+            yield
+        finally:
+            _HELD_LOCKS[directory] = (f, _HELD_LOCKS[directory][1] - 1)
+        return
+    directory.mkdir(parents=True, exist_ok=True)
+    path = directory / "lock"
+    while True:
+        f = open(path, "a+")
+        try:
+            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            f.seek(0)
+            holder = f.read().strip() or "unknown"
+            f.close()
+            raise InputError(f"{directory} is in use by another galsph run (pid {holder}); "
+                             "wait for it to end or stop it") from None
+        try:  # the holder before us may have removed the file between our open and lock
+            if os.stat(path).st_ino == os.fstat(f.fileno()).st_ino:
+                break
+        except FileNotFoundError:
+            pass
+        f.close()
+    f.truncate(0)
+    f.write(f"{os.getpid()}\n")
+    f.flush()
+    _HELD_LOCKS[directory] = (f, 1)
+    try:
+        yield
+    finally:
+        del _HELD_LOCKS[directory]
+        path.unlink(missing_ok=True)
+        f.close()
 
 
 class Checkpointer:

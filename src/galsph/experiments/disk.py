@@ -23,7 +23,8 @@ import yaml
 
 from .. import units
 from ..errors import InputError
-from ..io import Checkpointer, provenance, read_dataset, snapshot_dataset, write_dataset
+from ..io import (Checkpointer, atomic_write, provenance, read_dataset,
+                  remove_stale_temporaries, run_lock, snapshot_dataset, write_dataset)
 from ..parallel import set_threads
 from ..potentials import GalacticPotential
 from ..sph import Simulation, SPHParameters
@@ -178,9 +179,21 @@ def run_disk(ics, out_dir, t_end, snapshot_every=10.0, temperature=None, two_pha
               "sph": initial.params.as_dict(), "mu": units.MU_GAS,
               "ics_config": str(ics_ds.attrs.get("config", "")), "n_particles": initial.n}
     prov = provenance(config)
+    with run_lock(out_dir / "checkpoints"):
+        _run_disk_locked(initial, config, prov, out_dir, times, temperature, two_phase, temp,
+                         ics_ds, pot, progress, checkpoint_every)
+    shutil.rmtree(out_dir / "checkpoints", ignore_errors=True)
+    return [snapshot_path(out_dir, t) for t in times]
+
+
+def _run_disk_locked(initial, config, prov, out_dir, times, temperature, two_phase, temp,
+                     ics_ds, pot, progress, checkpoint_every):
+    """The body of `run_disk`, with the run folder locked."""
     phase = ics_ds["phase"].values if "phase" in ics_ds else np.zeros(initial.n, dtype=np.int8)
     log_path = out_dir / "run_log.csv"
     delivered = out_dir / "checkpoints" / "delivered"
+    for folder in (out_dir, out_dir / "checkpoints", delivered):
+        remove_stale_temporaries(folder)  # left by a run killed while it wrote
     if Checkpointer(out_dir / "checkpoints").latest() is None:
         log_path.unlink(missing_ok=True)  # a fresh start, not a resume: a fresh log
         shutil.rmtree(delivered, ignore_errors=True)
@@ -227,12 +240,7 @@ def run_disk(ics, out_dir, t_end, snapshot_every=10.0, temperature=None, two_pha
                **{f"t_{k}_s": round(v, 3) for k, v in sim.timers.items()},
                "bins": " ".join(str(int(c)) for c in sim.bin_histogram())}
         last.update(wall=now, t=t_myr)
-        new = not log_path.exists()
-        with log_path.open("a", newline="") as f:
-            writer = csv.DictWriter(f, fieldnames=list(row))
-            if new:
-                writer.writeheader()
-            writer.writerow(row)
+        append_log_row(log_path, row)
         log.info("t = %.2f Myr: %s", t_myr, {k: row[k] for k in ("wall_per_myr_s", "bins")})
 
     code_times = [t / units.KPC_PER_KMS_IN_MYR for t in times]
@@ -244,7 +252,24 @@ def run_disk(ics, out_dir, t_end, snapshot_every=10.0, temperature=None, two_pha
     finally:
         if bar is not None:
             bar.close()
-    Checkpointer(out_dir / "checkpoints").clear()
-    shutil.rmtree(delivered, ignore_errors=True)
-    (out_dir / "checkpoints").rmdir()
-    return [snapshot_path(out_dir, t) for t in times]
+
+
+def append_log_row(path, row):
+    """Add `row` (a dict) to the run log at `path`, written whole and atomically, dropping the
+    rows at or after its time: those were written by an attempt killed before its next
+    checkpoint, and the resumed run writes them again.  A log that cannot be parsed is
+    started afresh, with a warning."""
+    kept = []
+    if path.exists():
+        try:
+            with path.open(newline="") as f:
+                old = list(csv.DictReader(f))
+            kept = [r for r in old if float(r["time_myr"]) < row["time_myr"]]
+        except (OSError, ValueError, KeyError, TypeError, csv.Error) as exc:
+            log.warning("%s cannot be read (%s); starting the run log afresh", path, exc)
+            kept = []
+    with atomic_write(path) as tmp, tmp.open("w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(row), extrasaction="ignore")
+        writer.writeheader()
+        writer.writerows(kept)
+        writer.writerow(row)

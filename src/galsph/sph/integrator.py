@@ -421,7 +421,7 @@ class Simulation:
     def time_of(self, tick):
         return self.t0 + tick * self.tick_dt
 
-    def _tick_of(self, t):
+    def tick_of(self, t):
         ticks = (t - self.t0) / self.tick_dt
         nearest = round(ticks)
         if abs(ticks - nearest) > 1e-6 * max(1.0, abs(ticks)) or nearest % self.ticks_per_dtmax:
@@ -614,7 +614,7 @@ class Simulation:
         `progress(t_now)` is called after every evaluation, `on_sync(sim)` at every sync point
         (all particles at the same time).
         """
-        target = self._tick_of(t)
+        target = self.tick_of(t)
         if target < self.tick:
             raise ValueError(f"cannot go back from t = {self.time} to t = {t}")
         if target == self.tick:
