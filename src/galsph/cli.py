@@ -108,6 +108,10 @@ def _add_long_run_options(p):
 # --- shocktube: thesis Section 2.3 --------------------------------------------------------------
 
 _SHOCKTUBE_REQUIRED = ("scheme", "lattice", "eos", "v0", "resolution", "t_end", "out")
+# the optional numbers of the SPH options: name -> (minimum, strict); --epsilon also <= 1
+_SHOCKTUBE_BOUNDS = {"alpha": (0.0, False), "beta": (0.0, False), "source_factor": (0.0, False),
+                     "alpha_init": (0.0, False), "alpha_star": (0.0, False),
+                     "courant": (0.0, True), "force_factor": (0.0, True)}
 
 
 def _half_length(text):
@@ -196,8 +200,10 @@ def _run_shocktube(args):
         p.error(f"--resolution {args.resolution}: must be an integer >= 2")
     if not (math.isfinite(args.t_end) and args.t_end > 0):
         p.error(f"--t-end {args.t_end}: must be a finite number > 0")
-    if not args.checkpoint_every > 0:
-        p.error(f"--checkpoint-every {args.checkpoint_every}: must be > 0")
+    _finite_number(p, "--checkpoint-every", args.checkpoint_every, 0.0)
+    _optional_numbers(p, args, _SHOCKTUBE_BOUNDS)
+    if args.epsilon is not None:
+        _finite_number(p, "--epsilon", args.epsilon, 0.0, strict=False, maximum=1.0)
     if args.history is None and args.on_guard == "record":
         p.error("--on-guard record: needs --history (the guard is recorded there)")
     if args.history is not None and args.checkpoint_dir is not None:
@@ -210,6 +216,8 @@ def _run_shocktube(args):
                    if args.history is not None else None)
     if history_out is not None and history_out.absolute() == out.absolute():
         p.error(f"--history {args.history}: is the same file as --out")
+    if args.checkpoint_dir is not None:
+        _checked_out_dir(p, args.checkpoint_dir, "--checkpoint-dir")
 
     _set_threads(p, args.threads)
 
@@ -296,11 +304,13 @@ def _run_chapter2(args):
 
     from galsph.errors import InputError
     from galsph.experiments import chapter2
-    from galsph.io import read_dataset, write_csv
+    from galsph.io import write_csv
 
+    snapshots = [_read_input(p, "--snapshots", f, chapter2.read_snapshot)
+                 for f in args.snapshots]
+    histories = [_read_input(p, "--histories", f, chapter2.read_history)
+                 for f in args.histories]
     try:
-        snapshots = [read_dataset(f) for f in args.snapshots]
-        histories = [read_dataset(f) for f in args.histories]
         if args.product in tables:
             if args.product == "penetration_calibration":
                 frames = {"": chapter2.free_streaming_calibration(histories, args.resolution)}
@@ -331,13 +341,41 @@ def _run_chapter2(args):
 
 # --- settle and ics: thesis Section 4.5 ----------------------------------------------------------
 
-def _finite_number(parser, flag, value, minimum=None, strict=True):
-    """Fail unless value is finite and (strictly) above minimum."""
+def _finite_number(parser, flag, value, minimum=None, strict=True, maximum=None):
+    """Fail unless value is finite, (strictly) above minimum and at most maximum."""
     ok = math.isfinite(value) and (minimum is None or (value > minimum if strict
                                                         else value >= minimum))
+    ok = ok and (maximum is None or value <= maximum)
     if not ok:
         bound = "" if minimum is None else f" {'>' if strict else '>='} {minimum:g}"
+        if maximum is not None:
+            bound += f"{' and' if bound else ''} <= {maximum:g}"
         parser.error(f"{flag} {value}: must be a finite number{bound}")
+
+
+def _optional_numbers(parser, args, bounds):
+    """_finite_number on each option of `bounds` (name: (minimum, strict)) that was given."""
+    for name, (minimum, strict) in bounds.items():
+        value = getattr(args, name)
+        if value is not None:
+            _finite_number(parser, "--" + name.replace("_", "-"), value, minimum, strict)
+
+
+def _at_least(parser, flag, value, minimum):
+    """Fail unless the integer option `value` is >= minimum."""
+    if value < minimum:
+        parser.error(f"{flag} {value}: must be an integer >= {minimum}")
+
+
+def _read_input(parser, flag, path, reader):
+    """reader(path) (a stage's own checked reader, e.g. galsph.io.read_dataset with the
+    variables the stage reads), or fail with one line naming the flag."""
+    from galsph.errors import InputError
+
+    try:
+        return reader(path)
+    except InputError as err:
+        parser.error(f"{flag}: {err}".replace("\n", " "))
 
 
 def _add_settle(subparsers):
@@ -536,8 +574,12 @@ def _run_ch3_run(args):
         p.error(f"--n {args.n}: must be an integer >= 100")
     if args.seed < 0:
         p.error(f"--seed {args.seed}: must be >= 0")
+    from galsph.experiments.chapter3 import DT_MAX
+
     for t in args.times or []:
         _finite_number(p, "--times", t, 0.0)
+        if abs(t / DT_MAX - round(t / DT_MAX)) >= 1e-9:
+            p.error(f"--times {t}: must be a multiple of {DT_MAX}")
     for flag in ("alpha", "beta"):
         if getattr(args, flag) is not None:
             _finite_number(p, f"--{flag}", getattr(args, flag), 0.0, strict=False)
@@ -553,6 +595,7 @@ def _run_ch3_run(args):
     from galsph.io import write_dataset
 
     partial = out.with_name(f".{out.name}.partial")
+    made = [d for d in (partial, *partial.parents) if not d.exists()]  # removed on bad input
     partial.mkdir(parents=True, exist_ok=True)
 
     def snapshot(ds):
@@ -569,6 +612,11 @@ def _run_ch3_run(args):
                   checkpoint_every=args.checkpoint_every)
     except InputError as err:
         shutil.rmtree(partial, ignore_errors=True)
+        for folder in made[1:]:
+            try:
+                folder.rmdir()
+            except OSError:
+                break
         p.error(str(err))
     except SimulationError as err:
         print(f"galsph: simulation failed: {err}", file=sys.stderr)
@@ -629,6 +677,8 @@ def _run_dispersion(args):
     if args.los_step is not None:
         _finite_number(p, "--los-step", args.los_step, 0.0)
     _finite_number(p, "--tolerance", args.tolerance, 0.0)
+    for t in args.times or []:
+        _finite_number(p, "--times", t, 0.0, strict=False)
     out = _checked_output(p, args.out, ".csv")
     initial_path = run_dir / "t0.000.nc"
     if not initial_path.is_file():
@@ -646,17 +696,11 @@ def _run_dispersion(args):
     import numpy as np
 
     from galsph.errors import InputError
-    from galsph.experiments.chapter3 import measure_dispersion
-    from galsph.io import read_dataset, write_csv
+    from galsph.experiments.chapter3 import measure_dispersion, read_snapshot
+    from galsph.io import write_csv
 
-    try:
-        initial = read_dataset(initial_path)
-        snapshots = [read_dataset(found[round(t, 3)]) for t in times]
-        for ds in [initial, *snapshots]:
-            if ds.attrs.get("experiment") != "chapter3":
-                raise InputError(f"{args.run_dir}: not a ch3-run snapshot")
-    except InputError as err:
-        p.error(str(err))
+    initial = _read_input(p, "--run-dir", initial_path, read_snapshot)
+    snapshots = [_read_input(p, "--run-dir", found[round(t, 3)], read_snapshot) for t in times]
     angles = (np.arange(0.0, 360.0 - 1e-9, args.los_step) if args.los_step is not None
               else ())
     sizes = np.logspace(np.log10(args.size_min), np.log10(args.size_max), args.n_sizes)
@@ -763,23 +807,48 @@ def _add_disk(subparsers):
     p.set_defaults(run=_run_disk, parser=p)
 
 
+# what run_disk and setup_disk (galsph.experiments.disk) read from the initial conditions;
+# `potential` is the one they were settled in (galsph ics copies it from galsph settle)
+DISK_ICS_KIND = "disk initial conditions (galsph ics)"
+DISK_ICS_VARIABLES = ("particle", "x", "y", "z", "vx", "vy", "vz", "mass")
+DISK_ICS_ATTRS = ("potential",)
+
+
 def _run_disk(args):
+    import yaml
+
+    from galsph.io import read_dataset
+
     p = args.parser
     if args.temperature is not None:
         _finite_number(p, "--temperature", args.temperature, 0.0)
     _finite_number(p, "--t-end", args.t_end, 0.0)
     _finite_number(p, "--snapshot-every", args.snapshot_every, 0.0)
     _finite_number(p, "--checkpoint-every", args.checkpoint_every, 0.0)
-    if not Path(args.ics).is_file():
-        p.error(f"--ics {args.ics}: no such file")
+    _optional_numbers(p, args, {"alpha": (0.0, False), "courant": (0.0, True)})
     out_dir = _checked_out_dir(p, args.out_dir)
     _set_threads(p, args.threads)
 
     from galsph.errors import InputError, SimulationError
-    from galsph.experiments.disk import run_disk
+    from galsph.experiments.disk import run_disk, snapshot_times
 
     try:
-        paths = run_disk(args.ics, out_dir, args.t_end, snapshot_every=args.snapshot_every,
+        snapshot_times(args.t_end, args.snapshot_every)
+    except InputError:
+        p.error(f"--t-end {args.t_end:g}: must be a whole number of --snapshot-every "
+                f"{args.snapshot_every:g} Myr intervals")
+    variables = DISK_ICS_VARIABLES + (("temperature",) if args.two_phase else ())
+    ics = _read_input(p, "--ics", args.ics, lambda f: read_dataset(
+        f, DISK_ICS_KIND, variables, DISK_ICS_ATTRS))
+    try:
+        potential = yaml.safe_load(str(ics.attrs["potential"])) or {}
+    except yaml.YAMLError:
+        potential = None
+    if not isinstance(potential, dict):
+        p.error(f"--ics {args.ics}: its `potential` attribute is not a YAML mapping")
+
+    try:
+        paths = run_disk(ics, out_dir, args.t_end, snapshot_every=args.snapshot_every,
                          temperature=args.temperature, two_phase=args.two_phase,
                          integrator=args.integrator, alpha=args.alpha, courant=args.courant,
                          force_criterion=args.force_criterion,
@@ -880,6 +949,12 @@ def _run_h2(args):
     _finite_number(p, "--photodissociation-factor", args.photodissociation_factor, 0.0)
     if args.substeps < 1:
         p.error(f"--substeps {args.substeps}: must be >= 1")
+    _finite_number(p, "--scale-height-cell", args.scale_height_cell, 0.0)
+    _finite_number(p, "--scale-height-fraction", args.scale_height_fraction, 0.0,
+                   maximum=1.0)
+    if args.scale_height_fraction == 1.0:
+        p.error(f"--scale-height-fraction {args.scale_height_fraction}: must be < 1")
+    _at_least(p, "--scale-height-min-particles", args.scale_height_min_particles, 1)
     if not Path(args.run_dir).is_dir():
         p.error(f"--run-dir {args.run_dir}: no such folder")
     params = _h2_parameters(p, args, args.photodissociation_factor)
@@ -1019,25 +1094,24 @@ def _run_clumps(args):
     if not (all(math.isfinite(v) for v in args.extent) and x_max > x_min and y_max > y_min):
         p.error(f"--extent {' '.join(f'{v:g}' for v in args.extent)}: needs finite "
                 "XMIN < XMAX and YMIN < YMAX")
-    if not Path(args.h2).is_file():
-        p.error(f"--h2 {args.h2}: no such file")
     _set_threads(p, args.threads)
 
     from galsph.errors import InputError
-    from galsph.experiments.clumps import catalogue_table, cloud_catalogue, h2_time_index
+    from galsph.experiments.clumps import (catalogue_table, cloud_catalogue, h2_time_index,
+                                           read_h2, read_snapshot)
     from galsph.experiments.disk import snapshot_path
-    from galsph.io import read_dataset, write_csv, write_dataset
+    from galsph.io import write_csv, write_dataset
 
+    h2 = _read_input(p, "--h2", args.h2, read_h2)
     try:
-        h2 = read_dataset(args.h2)
         h2_time_index(h2, args.time)
     except InputError as err:
         p.error(f"--h2 {args.h2}: {err}")
+    flag = "--snapshot"
     if args.snapshot is not None:
         snap = Path(args.snapshot)
-        if not snap.is_file():
-            p.error(f"--snapshot {snap}: no such file")
     else:
+        flag = "--run-dir"
         if args.run_dir is not None:
             run_dir = Path(args.run_dir)
         else:
@@ -1049,8 +1123,9 @@ def _run_clumps(args):
         if not snap.is_file():
             p.error(f"no snapshot at {args.time:g} Myr: {snap} does not exist (give --snapshot "
                     "or --run-dir)")
+    snapshot = _read_input(p, flag, snap, read_snapshot)
     try:
-        ds = cloud_catalogue(h2, snap, args.method, time_myr=args.time,
+        ds = cloud_catalogue(h2, snapshot, args.method, time_myr=args.time,
                              extent=tuple(args.extent), cell_pc=args.cell_pc,
                              threshold=args.threshold, connectivity=args.connectivity,
                              rule=args.rule)
