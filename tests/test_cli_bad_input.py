@@ -286,7 +286,8 @@ def test_every_float_option_refuses_non_finite(files, tmp_path, monkeypatch, cap
 
 
 @pytest.mark.parametrize("command, change, named", [
-    ("shocktube", ["--epsilon", "1.5"], "--epsilon 1.5: must be a finite number >= 0 and <= 1"),
+    ("shocktube", ["--epsilon", "1.5"], "epsilon=1.5: XSPH epsilon must lie in [0, 1]"),
+    ("shocktube", ["--epsilon", "-0.5"], "--epsilon -0.5"),
     ("disk", ["--t-end", "15"], "--t-end 15: must be a whole number of --snapshot-every 10"),
     ("disk", ["--temperature", "-10"], "--temperature -10"),
     ("settle", ["--t-settle", "10", "--spiral-ramp", "20"], "spiral_ramp=20"),

@@ -108,8 +108,10 @@ def _add_long_run_options(p):
 # --- shocktube: thesis Section 2.3 --------------------------------------------------------------
 
 _SHOCKTUBE_REQUIRED = ("scheme", "lattice", "eos", "v0", "resolution", "t_end", "out")
-# the optional numbers of the SPH options: name -> (minimum, strict); --epsilon also <= 1
-_SHOCKTUBE_BOUNDS = {"alpha": (0.0, False), "beta": (0.0, False), "source_factor": (0.0, False),
+# the optional numbers of the SPH options: name -> (minimum, strict); --epsilon > 1 is refused
+# by SPHParameters (as epsilon=..., before the run starts)
+_SHOCKTUBE_BOUNDS = {"alpha": (0.0, False), "beta": (0.0, False), "epsilon": (0.0, False),
+                     "source_factor": (0.0, False),
                      "alpha_init": (0.0, False), "alpha_star": (0.0, False),
                      "courant": (0.0, True), "force_factor": (0.0, True)}
 
@@ -202,8 +204,6 @@ def _run_shocktube(args):
         p.error(f"--t-end {args.t_end}: must be a finite number > 0")
     _finite_number(p, "--checkpoint-every", args.checkpoint_every, 0.0)
     _optional_numbers(p, args, _SHOCKTUBE_BOUNDS)
-    if args.epsilon is not None:
-        _finite_number(p, "--epsilon", args.epsilon, 0.0, strict=False, maximum=1.0)
     if args.history is None and args.on_guard == "record":
         p.error("--on-guard record: needs --history (the guard is recorded there)")
     if args.history is not None and args.checkpoint_dir is not None:
