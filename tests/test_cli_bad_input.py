@@ -147,6 +147,10 @@ TABLE = [
     # h2 and h2-parcel
     ("h2-run-dir-missing", ["h2", "--run-dir", "{f}/none", "--out", "h.nc"],
      ["--run-dir", "no such folder"]),
+    ("h2-run-dir-is-a-file", ["h2", "--run-dir", "{f}/h2.nc", "--out", "h.nc"],
+     ["--run-dir", "is not a folder"]),
+    ("dispersion-run-dir-missing", ["dispersion", "--run-dir", "{f}/none", "--out", "d.csv"],
+     ["--run-dir", "no such folder"]),
     ("h2-snapshot-corrupt", ["h2", "--run-dir", "{f}/disk_corrupt", "--out", "h.nc"],
      ["snapshot_0010.00Myr.nc", "not a readable netCDF"]),
     ("h2-snapshot-wrong-kind", ["h2", "--run-dir", "{f}/disk_wrong", "--out", "h.nc"],
@@ -245,26 +249,27 @@ def base_arguments(files):
     }
 
 
-def float_options():
-    """(subcommand, flag, nargs) of every option whose type is float."""
+def numeric_options(kind):
+    """(subcommand, flag, nargs) of every option whose type is `kind` (without choices)."""
     found = []
     parser = cli.build_parser()
     sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
     for name, p in sub.choices.items():
         for action in p._actions:
-            if action.type is float and action.option_strings:
+            if action.type is kind and action.option_strings and not action.choices:
                 found.append((name, action.option_strings[0], action.nargs))
     return found
 
 
-FLOATS = float_options()
+FLOATS = numeric_options(float)
+INTS = numeric_options(int)
 
 
 def test_the_sweep_sees_every_subcommand():
     assert {name for name, _, _ in FLOATS} >= {"shocktube", "disk", "chapter2", "settle", "ics",
                                               "ch3-run", "dispersion", "mass-loading", "h2",
                                               "h2-parcel", "clumps"}
-    assert len(FLOATS) > 50
+    assert len(FLOATS) > 50 and len(INTS) > 20
 
 
 @pytest.mark.parametrize("value", ["nan", "inf"])
@@ -282,6 +287,20 @@ def test_every_float_option_refuses_non_finite(files, tmp_path, monkeypatch, cap
     assert exit_.value.code == 2, err
     assert err.count("\n") == 1 and err.startswith("galsph: error:"), err
     assert flag in err and value in err, err
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("command, flag, nargs", INTS, ids=[f"{c}{f}" for c, f, _ in INTS])
+def test_every_integer_option_refuses_negative(files, tmp_path, monkeypatch, capsys, command,
+                                               flag, nargs):
+    """No count, seed or thread number of galsph can be negative."""
+    monkeypatch.chdir(tmp_path)
+    argv = [command, *map(str, base_arguments(files)[command]), flag, "-5"]
+    with pytest.raises(SystemExit) as exit_:
+        cli.main(argv)
+    err = capsys.readouterr().err
+    assert exit_.value.code == 2, err
+    assert err.count("\n") == 1 and f"{flag} -5" in err, err
     assert list(tmp_path.iterdir()) == []
 
 

@@ -665,7 +665,8 @@ def _run_dispersion(args):
     p = args.parser
     run_dir = Path(args.run_dir)
     if not run_dir.is_dir():
-        p.error(f"--run-dir {args.run_dir}: no such folder")
+        p.error(f"--run-dir {args.run_dir}: "
+                + ("is not a folder" if Path(args.run_dir).exists() else "no such folder"))
     _finite_number(p, "--size-min", args.size_min, 0.0)
     _finite_number(p, "--size-max", args.size_max, args.size_min)
     if args.n_sizes < 2:
@@ -753,8 +754,8 @@ def _run_mass_loading(args):
     _finite_number(p, "--size-max", args.size_max, args.size_min)
     if args.n_sizes < 2:
         p.error(f"--n-sizes {args.n_sizes}: must be >= 2")
-    if args.max_regions < 1 or args.min_particles < 2:
-        p.error("--max-regions must be >= 1 and --min-particles >= 2")
+    _at_least(p, "--max-regions", args.max_regions, 1)
+    _at_least(p, "--min-particles", args.min_particles, 2)
     out = _checked_output(p, args.out, ".csv")
     _set_threads(p, args.threads)
 
@@ -956,7 +957,8 @@ def _run_h2(args):
         p.error(f"--scale-height-fraction {args.scale_height_fraction}: must be < 1")
     _at_least(p, "--scale-height-min-particles", args.scale_height_min_particles, 1)
     if not Path(args.run_dir).is_dir():
-        p.error(f"--run-dir {args.run_dir}: no such folder")
+        p.error(f"--run-dir {args.run_dir}: "
+                + ("is not a folder" if Path(args.run_dir).exists() else "no such folder"))
     params = _h2_parameters(p, args, args.photodissociation_factor)
     _set_threads(p, args.threads)
 
