@@ -238,10 +238,14 @@ def main(argv=None):
     parser.add_argument("--label", default="", help="the configuration's name (config `profile`)")
     args = parser.parse_args(argv)
     _checked_output(parser, args.out, ".html")
+    if not Path(args.root).is_dir():
+        parser.error(f"--root {args.root}: is not a folder (the work folder of the manifest's "
+                     "paths)")
     try:
-        counts = build_report(args.manifest, args.out, args.root, args.label)
+        load_manifest(args.manifest)  # before anything is read or written
     except InputError as err:
-        parser.error(str(err))
+        parser.error(" ".join(f"--manifest {err}".split()))
+    counts = build_report(args.manifest, args.out, args.root, args.label)
     print(f"wrote {args.out}: {counts['reproduced']} built, {counts['missing']} not built, "
           f"{counts['not-reproduced']} not reproduced", file=sys.stderr)
     return 0

@@ -42,8 +42,8 @@ import pandas as pd
 
 from .. import units
 from ..errors import InputError
-from ..io import read_csv
 from ..parallel import set_threads
+from .common import checked_numbers, input_errors, read_table
 from ..potentials import GalacticPotential
 from .common import pyplot as _plt, save_png as _save, write_csv as _write_csv
 
@@ -194,19 +194,35 @@ FULL_DISK = (-10.0, 10.0, -10.0, 10.0)
 MOLECULAR_DENSITY = 2.5  # Msun pc^-3, "the nominal density for molecular clouds" (Fig 4.3)
 
 
+# what a disk snapshot (--snapshots, --ring-snapshots, --spur-snapshots) must hold
+SNAPSHOT_VARIABLES = ("x", "y", "z", "vx", "vy", "vz", "mass", "rho", "h")
+# the columns ch4_comparison reads: of disk_summary.csv (--summary), fig4_11_numbers.csv
+# (--arm-numbers), ch6_two_phase.csv (--two-phase) and fig4_3.csv (--fig4-3)
+SUMMARY_COLUMNS = ("run", "n_particles", "t_ring_myr", "t_spur_myr", "contrast",
+                   "shock_offset_deg", "shock_offset_kpc", "shock_offsets_deg",
+                   "shock_offset_deg_6.5kpc", "shock_offset_deg_8.5kpc", "arm_clumpiness",
+                   "spur_clumpiness", "sigma_arm_kms", "clump_spacing_kpc", "spur_spacing_kpc")
+COMPARISON_TABLES = {
+    "--summary": SUMMARY_COLUMNS,
+    "--fig4-3": ("run", "time_myr", "n_particles"),
+    "--arm-numbers": ("quantity", "thesis", "galsph", "n_particles", "note"),
+    "--two-phase": ("quantity", "thesis", "galsph", "n_particles", "time_myr", "agrees", "note"),
+}
+
+
 class Snap:
     """A disk snapshot with the name of its run (its folder) and its path."""
 
     def __init__(self, path, ds=None):
-        from ..io import read_dataset
+        from ..io import DATASET_KINDS, read_dataset, require
 
         self.path = Path(path)
         self.run = self.path.parent.name
-        self.ds = ds if ds is not None else read_dataset(path)
-        for name in ("x", "y", "z", "vx", "vy", "vz", "mass", "rho", "h"):
-            if name not in self.ds:
-
-                raise InputError(f"{path}: not a disk snapshot (no variable {name!r})")
+        if ds is None:
+            ds = read_dataset(path, DATASET_KINDS["disk"], SNAPSHOT_VARIABLES)
+        else:
+            require(ds, path, DATASET_KINDS["disk"], SNAPSHOT_VARIABLES)
+        self.ds = ds
         self.time = float(self.ds.attrs.get("time", 0.0))
         self.n = int(self.ds.sizes["particle"])
 
@@ -1315,7 +1331,7 @@ def _snaps(parser, paths, flag="--snapshots"):
         try:
             out.append(Snap(p))
         except InputError as err:
-            parser.error(f"{flag} {p}: {err}")
+            parser.error(" ".join(f"{flag}: {err}".split()))
     return out
 
 
@@ -1376,77 +1392,63 @@ def main(argv=None):
     p.add_argument("--threads", type=int, metavar="N", help="numba threads")
     p.add_argument("--out", required=True, metavar="PNG")
     args = parser.parse_args(argv)
-    try:
+    what = args.what
+    suffix = ".csv" if what in ("potential_table", "disk_summary", "ch4_comparison") else ".png"
+    _checked_output(parser, args.out, suffix)
+    checked_numbers(parser, [
+        ("--spacing", getattr(args, "spacing", None), 0, True),
+        ("--shown", getattr(args, "shown", None), 1, False),
+        ("--t-end", getattr(args, "t_end", None), 0, True),
+        ("--thesis-times", getattr(args, "thesis_times", None), 0, False),
+        ("--extent", getattr(args, "extent", None), None, True),
+        ("--threads", getattr(args, "threads", None), 1, False),
+        ("--run-threads", getattr(args, "run_threads", None), 1, False)])
+    with input_errors(parser, "--threads: "):
         set_threads(getattr(args, "threads", None))
-    except InputError as err:
-        parser.error(str(err))
-    if args.what == "fig4_1":
-        if not args.spacing > 0:
-            parser.error(f"--spacing {args.spacing}: must be > 0")
+    if what == "fig4_1":
         plot_fig4_1(args.out, spacing=args.spacing)
-    elif args.what == "fig4_2":
+    elif what in ("fig4_2", "fig4_10"):
         from ..experiments.disk_ics import check_settled
         from ..io import read_dataset
 
-        if args.shown < 1:
-            parser.error(f"--shown {args.shown}: must be >= 1")
-        try:
+        with input_errors(parser, f"--settled {args.settled}: "):
             settled = read_dataset(args.settled)
             check_settled(settled)
-        except InputError as err:
-            parser.error(f"--settled {args.settled}: {err}")
-        plot_fig4_2(settled, args.out, shown=args.shown)
-    elif args.what == "potential_table":
+        if what == "fig4_2":
+            plot_fig4_2(settled, args.out, shown=args.shown)
+        else:
+            fig4_10(settled, args.out, t_end=args.t_end)
+    elif what == "potential_table":
         _write_csv(potential_table(), args.out)
-    elif args.what in DISK_FIGURES:
-        func, count, _ = DISK_FIGURES[args.what]
-        _checked_output(parser, args.out, ".png")
+    elif what in DISK_FIGURES:
+        func, count, _ = DISK_FIGURES[what]
         if count is not None and len(args.snapshots) != count:
-            parser.error(f"--snapshots: {args.what} takes {count} snapshots, got "
+            parser.error(f"--snapshots: {what} takes {count} snapshots, got "
                          f"{len(args.snapshots)}")
         if count is None and len(args.snapshots) < 3:
-            parser.error(f"--snapshots: {args.what} needs the snapshots of a run (3 or more)")
-        snaps = _snaps(parser, args.snapshots)
+            parser.error(f"--snapshots: {what} needs the snapshots of a run (3 or more)")
         options = {}
         if args.thesis_times:
             if count is not None and len(args.thesis_times) != count:
                 parser.error(f"--thesis-times: give {count} times")
             options["thesis_times"] = tuple(args.thesis_times)
-        if args.what == "fig4_18":
+        if what == "fig4_18":
             e = args.extent
             if not (e[1] > e[0] and e[3] > e[2]):
                 parser.error(f"--extent {' '.join(map(str, e))}: needs XMIN < XMAX, YMIN < YMAX")
             options["extent"] = e
-        try:
+        snaps = _snaps(parser, args.snapshots)
+        with input_errors(parser, f"{what}: "):
             func(snaps, args.out, **options)
-        except InputError as err:
-            parser.error(f"{args.what}: {err}")
-    elif args.what == "fig4_10":
-        from ..experiments.disk_ics import check_settled
-        from ..io import read_dataset
-
-        _checked_output(parser, args.out, ".png")
-        if not args.t_end > 0:
-            parser.error(f"--t-end {args.t_end}: must be > 0")
-        try:
-            settled = read_dataset(args.settled)
-            check_settled(settled)
-        except InputError as err:
-            parser.error(f"--settled {args.settled}: {err}")
-        fig4_10(settled, args.out, t_end=args.t_end)
-    elif args.what == "disk_summary":
-        _checked_output(parser, args.out, ".csv")
+    elif what == "disk_summary":
         if len(args.ring_snapshots) != len(args.spur_snapshots):
             parser.error("--ring-snapshots and --spur-snapshots: give one of each per run")
         ring = _snaps(parser, args.ring_snapshots, "--ring-snapshots")
         spur = _snaps(parser, args.spur_snapshots, "--spur-snapshots")
-        try:
+        with input_errors(parser, "disk_summary: "):
             table = disk_summary(ring, spur, args.benchmarks_dir, args.run_threads)
-        except InputError as err:
-            parser.error(f"disk_summary: {err}")
         _write_csv(table, args.out)
-    elif args.what == "ch4_comparison":
-        _checked_output(parser, args.out, ".csv")
+    elif what == "ch4_comparison":
         roles = {}
         for item in args.roles:
             if "=" not in item:
@@ -1454,25 +1456,19 @@ def main(argv=None):
             k, v = item.split("=", 1)
             roles[k] = v
         frames = {}
-        for flag, path in (("--summary", args.summary), ("--fig4-3", args.fig4_3),
-                           ("--arm-numbers", args.arm_numbers),
-                           ("--two-phase", args.two_phase)):
-            if path is None:
-                continue
-            try:
-                frames[flag] = read_csv(path)
-            except (OSError, pd.errors.ParserError, pd.errors.EmptyDataError) as err:
-                parser.error(f"{flag} {path}: {err}")
+        with input_errors(parser):
+            for flag, path in (("--summary", args.summary), ("--fig4-3", args.fig4_3),
+                               ("--arm-numbers", args.arm_numbers),
+                               ("--two-phase", args.two_phase)):
+                if path is not None:
+                    frames[flag] = read_table(flag, path, COMPARISON_TABLES[flag])
         table = thesis_comparison(frames["--summary"], roles, frames.get("--fig4-3"),
                                   frames.get("--arm-numbers"), frames.get("--two-phase"))
         _write_csv(table, args.out)
-    elif args.what == "ch4_convergence":
-        _checked_output(parser, args.out, ".png")
+    elif what == "ch4_convergence":
         snaps = _snaps(parser, args.snapshots)
-        try:
+        with input_errors(parser, "ch4_convergence: "):
             summary = disk_summary(snaps, snaps, args.benchmarks_dir, args.run_threads)
-        except InputError as err:
-            parser.error(f"ch4_convergence: {err}")
         convergence_figure(summary, list(summary["run"]), args.out)
     return 0
 

@@ -35,8 +35,8 @@ import pandas as pd
 
 from .. import units
 from ..errors import InputError
-from ..io import read_csv, read_dataset
-from .common import pyplot as _plt, save_png as _save, write_csv as _write_csv
+from .common import (DATASET_KINDS, checked_numbers, checked_output, input_errors, read_input,
+                     read_table, pyplot as _plt, save_png as _save, write_csv as _write_csv)
 
 NUMBER_COLUMNS = ["figure", "quantity", "thesis", "thesis_n", "galsph", "galsph_n", "units",
                   "note"]
@@ -67,19 +67,28 @@ def _write_numbers(rows, out):
     return frame
 
 
-def load_h2(path):
-    """A `galsph h2` dataset; InputError unless it is one."""
-    ds = read_dataset(path)
-    if "h2_fraction" not in ds or ds.attrs.get("experiment") != "h2":
-        raise InputError(f"{path}: not a galsph h2 dataset")
-    return ds
+# what the inputs must hold: an H2 result (--h2, --runs, --sweep: `galsph h2`), a parcel
+# integration (--parcels: `galsph h2-parcel`) and a disk snapshot (--snapshots)
+H2_VARIABLES = ("time", "particle", "h2_fraction")  # every use, and what each adds:
+H2_USES = {"snapshot": ("disk_mass_factor",),  # snapshot_with_h2
+           "fig6_4": ("disk_mass_factor", "h2_mass_fraction"),
+           "fig5_10": ("disk_mass_factor", "photodissociation_factor"),
+           "series": ("h2_mass_fraction",),  # fig5_4, h2_variants, h2_resolution, h2_summary, fig6_6
+           "sweep": ("h2_mass_fraction", "h2_mass", "gas_mass", "disk_mass_factor",
+                     "photodissociation_factor")}  # sweep_table (Figs 5.8, 5.9)
+PARCEL_VARIABLES = ("h2_over_np",)
+SNAPSHOT_VARIABLES = ("particle", "x", "y", "z", "h", "mass", "rho", "temperature")
 
 
-def load_parcel(path):
-    ds = read_dataset(path)
-    if "h2_over_np" not in ds or ds.attrs.get("experiment") != "h2-parcel":
-        raise InputError(f"{path}: not a galsph h2-parcel dataset")
-    return ds
+def load_h2(path, flag="--h2", use="snapshot"):
+    """A `galsph h2` dataset with what `use` (a key of H2_USES, or None) reads; InputError
+    (naming `flag`) unless it is one."""
+    return read_input(flag, path, "h2", H2_VARIABLES + H2_USES.get(use, ()))
+
+
+def load_parcel(path, flag="--parcels"):
+    """A `galsph h2-parcel` dataset; InputError (naming `flag`) unless it is one."""
+    return read_input(flag, path, "h2-parcel", PARCEL_VARIABLES)
 
 
 def time_index(ds, t):
@@ -91,10 +100,11 @@ def time_index(ds, t):
     return int(k[0])
 
 
-def snapshot_with_h2(snapshot_path, h2):
+def snapshot_with_h2(snapshot_path, h2, flag="--snapshots"):
     """The snapshot at `snapshot_path` in id order, with the H2 fraction `f` of its time from
     `h2`, rho in g cm^-3 (times the disk-mass factor) and mass in Msun (times the factor)."""
-    snap = read_dataset(snapshot_path).sortby("particle")
+    snap = read_input(flag, snapshot_path, None, SNAPSHOT_VARIABLES, ("time",),
+                      expected=DATASET_KINDS["disk"]).sortby("particle")
     t = float(snap.attrs.get("time", np.nan))
     k = time_index(h2, t)
     if snap.sizes["particle"] != h2.sizes["particle"] or np.any(
@@ -838,13 +848,16 @@ def h2_summary(numbers_files, h2_runs, out):
     """results/tables/h2_summary.csv: the `_numbers.csv` files and the runs' fractions."""
     frames = [pd.DataFrame(run_numbers(h2_runs), columns=NUMBER_COLUMNS)]
     for path in numbers_files:
-        frames.append(read_csv(path, dtype=str, keep_default_na=False))
+        frames.append(read_table("--numbers", path, dtype=str, keep_default_na=False))
     table = pd.concat(frames, ignore_index=True)
     _write_csv(table, out)
     return table
 
 
 # --- command line -------------------------------------------------------------------------------
+
+CSV_PRODUCTS = ("h2_summary",)  # the others draw a PNG (and write the CSV they plot beside it)
+
 
 def _frames(snapshots, h2):
     return [snapshot_with_h2(p, h2) for p in snapshots]
@@ -907,10 +920,13 @@ def main(argv=None):
     for action in sub.choices.values():
         action.add_argument("--out", required=True, metavar="PNG or CSV")
     args = parser.parse_args(argv)
-    try:
+    checked_output(parser, args.out, ".csv" if args.what in CSV_PRODUCTS else ".png")
+    checked_numbers(parser, [("--point", getattr(args, "point", None), None, True),
+                             ("--t-max", getattr(args, "t_max", None), 0, True)])
+    with input_errors(parser):
+        for path in getattr(args, "numbers", []):
+            read_table("--numbers", path)
         _dispatch(args, parser)
-    except InputError as err:
-        parser.error(str(err))
     return 0
 
 
@@ -919,7 +935,7 @@ def _dispatch(args, parser):
     if what == "fig5_1":
         fig5_1([load_parcel(p) for p in args.parcels], args.out)
     elif what in ("fig5_2", "fig5_6", "fig5_7", "fig5_10"):
-        h2 = load_h2(args.h2)
+        h2 = load_h2(args.h2, use="fig5_10" if what == "fig5_10" else "snapshot")
         frames = _frames(args.snapshots, h2)
         if what == "fig5_2":
             fig5_2(frames[0], args.out)
@@ -934,8 +950,8 @@ def _dispatch(args, parser):
         fig5_3(h2, snapshot_with_h2(args.snapshots[0], h2), args.out,
                tuple(args.point) if args.point else None)
     elif what in ("fig5_4", "h2_variants", "h2_resolution", "h2_summary"):
-        items = [(label, load_h2(path)) for label, path in _labelled(args.runs, parser,
-                                                                     "--runs")]
+        items = [(label, load_h2(path, "--runs", "series"))
+                 for label, path in _labelled(args.runs, parser, "--runs")]
         if what == "fig5_4":
             fig5_4(items, args.out)
         elif what == "h2_variants":
@@ -950,10 +966,10 @@ def _dispatch(args, parser):
             parser.error("fig5_5: give one snapshot per run")
         items = []
         for (label, path), snap in zip(runs, args.snapshots):
-            items.append((label, snapshot_with_h2(snap, load_h2(path))))
+            items.append((label, snapshot_with_h2(snap, load_h2(path, "--runs"))))
         fig5_5(items, args.out)
     elif what in ("fig5_8", "fig5_9"):
-        sweep = [load_h2(p) for p in args.sweep]
+        sweep = [load_h2(p, "--sweep", "sweep") for p in args.sweep]
         finals = None
         if what == "fig5_9":
             finals = [snapshot_with_h2(args.snapshots[0], ds) for ds in sweep]

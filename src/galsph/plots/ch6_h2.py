@@ -15,8 +15,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..errors import InputError
 from . import ch5
+from .common import checked_output, input_errors
 
 THRESHOLDS = np.round(np.arange(0.05, 0.951, 0.05), 2)
 COLD_BELOW = 1000.0  # K: the cold phase of Section 6.1 is 100 K, the warm 1e4 K
@@ -170,19 +170,18 @@ def main(argv=None):
     for action in sub.choices.values():
         action.add_argument("--out", required=True, metavar="PNG")
     args = parser.parse_args(argv)
-    try:
+    checked_output(parser, args.out, ".png")
+    with input_errors(parser):
         if args.what == "fig6_6":
-            fig6_6([(label, ch5.load_h2(path))
+            fig6_6([(label, ch5.load_h2(path, "--runs", "series"))
                     for label, path in ch5._labelled(args.runs, parser, "--runs")], args.out)
         else:
-            h2 = ch5.load_h2(args.h2)
+            h2 = ch5.load_h2(args.h2, use="fig6_4" if args.what == "fig6_4" else "snapshot")
             frame = ch5.snapshot_with_h2(args.snapshots[0], h2)
             if args.what == "fig6_4":
                 fig6_4(frame, h2, args.out)
             else:
                 fig6_5(frame, args.out)
-    except InputError as err:
-        parser.error(str(err))
     return 0
 
 

@@ -45,9 +45,9 @@ import pandas as pd
 
 from ..analysis.mass_spectrum import binned_least_squares_slope, fit_power_law, mass_spectrum
 from ..errors import InputError
-from ..io import read_dataset
 from .ch5 import _write_numbers
-from .common import pyplot as _plt, save_png as _save, write_csv as _write_csv
+from .common import (checked_numbers, checked_output, input_errors, read_input,
+                     pyplot as _plt, save_png as _save, write_csv as _write_csv)
 
 MIN_PARTICLES = 30  # thesis: clumps of "> 30 particles"
 MIN_CLUMPS = 5  # fewer clumps than this in a fit: NaN slopes, with a note
@@ -105,17 +105,21 @@ def thesis_slope(run, method, time_myr, region="all"):
 
 # --- catalogues and fits ----------------------------------------------------------------------
 
-def load_catalogue(path):
-    """A `galsph clumps` catalogue (without its per-particle variables); InputError unless one."""
-    ds = read_dataset(path)
-    need = ("mass_h2", "n_particles", "arm")
-    if ds.attrs.get("experiment") != "clumps" or any(v not in ds for v in need) or \
-            ds.attrs.get("method") not in ("cf1", "cf2"):
-        raise InputError(f"{path}: not a galsph clumps catalogue (needs experiment=clumps, "
-                         f"method cf1/cf2 and {', '.join(need)})")
+CATALOGUE_VARIABLES = ("mass_h2", "n_particles", "arm")  # what a catalogue must hold
+
+
+def load_catalogue(path, flag="--catalogues"):
+    """A `galsph clumps` catalogue (without its per-particle variables); InputError (naming
+    `flag`) unless one."""
+    need = CATALOGUE_VARIABLES
+    ds = read_input(flag, path, "clumps", need, ("method",),
+                    expected="a galsph clumps catalogue")
+    if ds.attrs.get("method") not in ("cf1", "cf2"):
+        raise InputError(f"{flag}: {path} is not a galsph clumps catalogue (its method is "
+                         f"{ds.attrs.get('method')!r}, not cf1 or cf2)")
     if any(ds[v].dims != ("clump",) for v in need):
-        raise InputError(f"{path}: not a galsph clumps catalogue ({', '.join(need)} must lie "
-                         "on dimension `clump`)")
+        raise InputError(f"{flag}: {path} is not a galsph clumps catalogue ({', '.join(need)} "
+                         "must lie on dimension `clump`)")
     ds = ds.drop_vars([v for v in ds.variables if "particle" in ds[v].dims])
     ds.attrs["source"] = str(path)
     return ds
@@ -381,7 +385,7 @@ COUNTS = {"fig6_10": 2, "fig6_12": 1}
 
 def main(argv=None):
     """Command line: one product per call (see the module docstring)."""
-    from ..cli import _Parser, _checked_output
+    from ..cli import _Parser
 
     parser = _Parser(prog="python -m galsph.plots.cloud_spectra",
                      description="Cloud mass spectra of thesis Sections 6.2.2-6.2.3.")
@@ -399,16 +403,14 @@ def main(argv=None):
                        help="lower mass of the fit (default: the smallest mass passing the cut)")
         p.add_argument("--out", required=True, metavar=kind)
     args = parser.parse_args(argv)
-    if not (math.isfinite(args.min_particles) and args.min_particles >= 0):
-        parser.error(f"--min-particles {args.min_particles:g}: must be >= 0")
-    if args.m_min is not None and not (math.isfinite(args.m_min) and args.m_min > 0):
-        parser.error(f"--m-min {args.m_min:g}: must be positive")
+    checked_output(parser, args.out, ".csv" if args.what == "slopes" else ".png")
+    checked_numbers(parser, [("--min-particles", args.min_particles, 0, False),
+                             ("--m-min", args.m_min, 0, True)])
     want = COUNTS.get(args.what)
     if want is not None and len(args.catalogues) != want:
         parser.error(f"{args.what}: give {want} catalogue{'s' if want > 1 else ''} "
                      f"(got {len(args.catalogues)})")
-    _checked_output(parser, args.out, ".csv" if args.what == "slopes" else ".png")
-    try:
+    with input_errors(parser, f"{args.what}: "):
         cats = [load_catalogue(p) for p in args.catalogues]
         options = {"min_particles": args.min_particles, "m_min": args.m_min}
         if args.what == "fig6_10":
@@ -417,8 +419,6 @@ def main(argv=None):
             fig6_12(cats[0], args.out, **options)
         else:
             write_slopes(cats, args.out, **options)
-    except InputError as err:
-        parser.error(f"{args.what}: {err}")
     return 0
 
 

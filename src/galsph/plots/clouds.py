@@ -33,9 +33,9 @@ import numpy as np
 import pandas as pd
 
 from ..errors import InputError
-from ..io import read_csv, read_dataset
 from .ch5 import _write_numbers, draw_h2_map, load_h2, snapshot_with_h2
-from .common import pyplot as _plt, save_png as _save, write_csv as _write_csv
+from .common import (DATASET_KINDS, checked_numbers, input_errors, read_input, read_table,
+                     pyplot as _plt, save_png as _save, write_csv as _write_csv)
 
 T_SPLIT = 1000.0  # K: the cold (100 K) phase below, the warm (10^4 K) above (as plots.ch6)
 SIGMA_THRESHOLD = 4.0  # Msun pc^-2: the finders' threshold (Section 6.2.2), the dashed line
@@ -52,11 +52,16 @@ SUMMARY_COLUMNS = ["quantity", "thesis", "thesis_n", "galsph", "galsph_n", "run"
 
 # --- loading ------------------------------------------------------------------------------------
 
-def load_catalogue(path):
-    """A `galsph clumps` catalogue; InputError unless it is one."""
-    ds = read_dataset(path)
-    if ds.attrs.get("experiment") != "clumps" or "mass_h2" not in ds:
-        raise InputError(f"{path}: not a galsph clumps catalogue")
+# what the inputs must hold: a catalogue (--catalogue(s), --two-phase, --single, --lv) and a
+# disk snapshot (--snapshot)
+CATALOGUE_VARIABLES = ("mass_h2", "x_centre", "y_centre")
+SNAPSHOT_VARIABLES = ("particle", "x", "y", "mass", "h")
+
+
+def load_catalogue(path, flag="--catalogue"):
+    """A `galsph clumps` catalogue; InputError (naming `flag`) unless it is one."""
+    ds = read_input(flag, path, "clumps", CATALOGUE_VARIABLES,
+                    expected="a galsph clumps catalogue")
     ds.attrs["path"] = str(path)
     return ds
 
@@ -67,14 +72,15 @@ def catalogue_run(ds):
     return run or Path(ds.attrs.get("path", "")).parent.name
 
 
-def load_frame(snapshot, h2=None):
+def load_frame(snapshot, h2=None, flag="--snapshot"):
     """The snapshot in id order as a dict (x, y, mass, h, temperature, ids, t, and the H2
     fraction f when an H2 dataset is given)."""
     if h2 is not None:
-        return snapshot_with_h2(snapshot, h2)
-    snap = read_dataset(snapshot)
-    if "x" not in snap or "particle" not in snap.dims:
-        raise InputError(f"{snapshot}: not a disk snapshot")
+        return snapshot_with_h2(snapshot, h2, flag)
+    snap = read_input(flag, snapshot, None, SNAPSHOT_VARIABLES, expected=DATASET_KINDS["disk"])
+    if "particle" not in snap.dims:
+        raise InputError(f"{flag}: {snapshot} is not {DATASET_KINDS['disk']} (no dimension "
+                         "`particle`)")
     snap = snap.sortby("particle")
     n = snap.sizes["particle"]
     return {"t": float(snap.attrs.get("time", np.nan)), "x": snap["x"].values,
@@ -413,10 +419,7 @@ def read_spectra(path):
     else every row is "all")."""
     if path is None:
         return None
-    try:
-        t = read_csv(path)
-    except (OSError, ValueError, pd.errors.EmptyDataError) as err:
-        raise InputError(f"--spectra {path}: {err}") from None
+    t = read_table("--spectra", path)
     out = pd.DataFrame(index=t.index)
     cat = _first(t, ["catalogue", "catalog", "path", "file"])
     parsed = t[cat].astype(str).str.extract(_PATH_RE) if cat else None
@@ -682,32 +685,35 @@ def main(argv=None):
     args = parser.parse_args(argv)
     what = args.what
     _checked_output(parser, args.out, ".csv" if what.startswith("clumps_") else ".png")
-    if args.min_particles < 1:
-        parser.error(f"--min-particles {args.min_particles}: must be at least 1")
-    try:
+    checked_numbers(parser, [("--min-particles", args.min_particles, 1, False),
+                             ("--extent", getattr(args, "extent", None), None, True),
+                             ("--time", getattr(args, "time", None), 0, False),
+                             ("--late-time", getattr(args, "late_time", None), 0, False),
+                             ("--section", getattr(args, "section", None), None, True),
+                             ("--quarter", getattr(args, "quarter", None), None, True)])
+    with input_errors(parser, f"{what}: "):
         if what in ("fig6_7", "fig6_8"):
             cat = load_catalogue(args.catalogue)
             frame = load_frame(args.snapshot, load_h2(args.h2))
             (fig6_7 if what == "fig6_7" else fig6_8)(cat, frame, args.out, args.extent,
                                                      args.min_particles)
         elif what == "fig6_9":
-            fig6_9(load_catalogue(args.two_phase), load_catalogue(args.single), args.out,
-                   args.extent, args.min_particles)
+            fig6_9(load_catalogue(args.two_phase, "--two-phase"),
+                   load_catalogue(args.single, "--single"), args.out, args.extent,
+                   args.min_particles)
         elif what == "fig6_11":
             fig6_11(load_catalogue(args.catalogue), load_frame(args.snapshot), args.out,
                     args.min_particles)
         elif what == "clumps_resolution":
-            resolution_table([load_catalogue(p) for p in args.catalogues], args.out,
-                             args.min_particles)
+            resolution_table([load_catalogue(p, "--catalogues") for p in args.catalogues],
+                             args.out, args.min_particles)
         else:
-            cats = [load_catalogue(p) for p in args.catalogues]
+            cats = [load_catalogue(p, "--catalogues") for p in args.catalogues]
             spectra = read_spectra(args.spectra) if args.spectra else None
-            lv = load_catalogue(args.lv) if args.lv else None
+            lv = load_catalogue(args.lv, "--lv") if args.lv else None
             clumps_summary(cats, args.out, spectra, lv, args.two_phase_run, args.single_run,
                            args.time, args.late_time, args.section, args.quarter,
                            args.min_particles)
-    except InputError as err:
-        parser.error(f"{what}: {err}")
     return 0
 
 

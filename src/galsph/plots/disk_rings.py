@@ -20,7 +20,10 @@ import pandas as pd
 from ..analysis.radial_profile import METRICS, phantom_reference, ring_metrics, \
     surface_density_profile
 from ..errors import InputError
-from .common import pyplot, save_png, write_csv
+from .common import (DATASET_KINDS, checked_output, input_errors, pyplot, read_input, save_png,
+                     write_csv)
+
+SNAPSHOT_VARIABLES = ("x", "y", "mass")  # what a snapshot (--snapshots) must hold
 
 PHANTOM_TEMPERATURE = 50.0  # K
 PROFILE_TIMES = (160.0, 200.0, 260.0)  # Myr, Sigma(R) panels (where a run reaches them)
@@ -30,13 +33,10 @@ def snapshot_rings(path):
     """(row, (R, Sigma)) of one disk snapshot: the ring measures with the run's name, time,
     temperature, number of arms and potential variant."""
     from ..analysis.pattern import snapshot_potential, snapshot_time
-    from ..io import read_dataset
     from ..potentials import potential_name
 
-    ds = read_dataset(path)
-    for name in ("x", "y", "mass"):
-        if name not in ds:
-            raise InputError(f"{path}: not a disk snapshot (no variable {name!r})")
+    ds = read_input("--snapshots", path, None, SNAPSHOT_VARIABLES,
+                    expected=DATASET_KINDS["disk"])
     pot = snapshot_potential(ds)
     x, y, mass = ds["x"].values, ds["y"].values, ds["mass"].values
     row = {"source": "galsph", "run": Path(path).parent.name,
@@ -62,6 +62,9 @@ def rings_table(paths):
     """(table, profiles): one row per snapshot and Phantom time; profiles[(source, run, t)] =
     (R, Sigma)."""
     rows, profiles = [], {}
+    for path in paths:  # a missing file stops the table before any snapshot is measured
+        if not Path(path).is_file():
+            raise InputError(f"--snapshots: no such file: {path}")
     for path in paths:
         row, prof = snapshot_rings(path)
         rows.append(row)
@@ -130,18 +133,16 @@ def plot_rings(table, profiles, out):
 
 
 def main(argv=None):
-    from ..cli import _Parser, _checked_output
+    from ..cli import _Parser
 
     parser = _Parser(prog="python -m galsph.plots.disk_rings", description=__doc__.split("\n")[0])
     parser.add_argument("--snapshots", nargs="+", required=True, metavar="SNAPSHOT.nc",
                         help="disk snapshots of any runs (the run is the snapshot's folder)")
     parser.add_argument("--out", required=True, metavar="PNG")
     args = parser.parse_args(argv)
-    _checked_output(parser, args.out, ".png")
-    try:
+    checked_output(parser, args.out, ".png")
+    with input_errors(parser):
         table, profiles = rings_table(args.snapshots)
-    except (InputError, OSError, ValueError) as err:
-        parser.error(f"--snapshots: {err}")
     plot_rings(table, profiles, args.out)
     write_csv(table, Path(args.out).with_suffix(".csv"))
     return 0

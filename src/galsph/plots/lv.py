@@ -30,9 +30,14 @@ import numpy as np
 import pandas as pd
 
 from ..analysis import lv
-from ..errors import InputError
 from .ch5 import _write_numbers
-from .common import pyplot as _plt, save_png as _save, write_csv as _write_csv
+from .common import (DATASET_KINDS, checked_numbers, checked_output, input_errors, read_input,
+                     pyplot as _plt, save_png as _save, write_csv as _write_csv)
+
+# what the inputs must hold: a cloud catalogue with its members (--catalogue) and a disk
+# snapshot (--snapshot) to pair them by particle id
+CATALOGUE_VARIABLES = ("clump", "particle", "x_centre", "y_centre", "mass_h2", "member_clump")
+SNAPSHOT_VARIABLES = ("particle", "x", "y", "vx", "vy", "mass")
 
 THESIS_SAMPLE = 5044          # "The grid based method gave a total of 5044 objects"
 THESIS_N = "4e6"              # the 50 K run of Chapters 4-5 (Section 4.5)
@@ -207,7 +212,7 @@ def number_rows(product, cat, table, sample, survey, centre_deg, l_range, n_part
 
 def main(argv=None):
     """Command line: one figure per call (see the module docstring)."""
-    from ..cli import _Parser, _checked_output
+    from ..cli import _Parser
 
     parser = _Parser(prog="python -m galsph.plots.lv",
                      description="Longitude-velocity figures of thesis Section 5.4 and Fig 6.13.")
@@ -225,16 +230,15 @@ def main(argv=None):
                        metavar="DEG", help="azimuth atan2(y, x) of the 1/8 wedge's bisector")
     args = parser.parse_args(argv)
     from ..analysis.pattern import snapshot_potential
-    from ..io import read_dataset
 
-    _checked_output(parser, args.out, ".png")
-    try:
-        if args.l_range is not None and not all(np.isfinite(args.l_range)):
-            raise InputError("--l-range: two finite longitudes (deg)")
-        if not np.isfinite(args.wedge_centre):
-            raise InputError("--wedge-centre: a finite azimuth (deg)")
-        cat = lv.check_catalogue(read_dataset(args.catalogue))
-        snap = read_dataset(args.snapshot)
+    checked_output(parser, args.out, ".png")
+    checked_numbers(parser, [("--l-range", args.l_range, None, True),
+                             ("--wedge-centre", args.wedge_centre, None, True)])
+    with input_errors(parser, f"{args.what}: "):
+        cat = lv.check_catalogue(read_input("--catalogue", args.catalogue, "clumps",
+                                            CATALOGUE_VARIABLES))
+        snap = read_input("--snapshot", args.snapshot, None, SNAPSHOT_VARIABLES,
+                          expected=DATASET_KINDS["disk"])
         potential = snapshot_potential(snap)
         survey = None
         if args.survey:
@@ -243,8 +247,6 @@ def main(argv=None):
         figure(args.what, cat, snap, args.out, potential=potential, survey=survey,
                centre_deg=args.wedge_centre,
                l_range=tuple(args.l_range) if args.l_range else None, n_particles=n)
-    except InputError as err:
-        parser.error(f"{args.what}: {err}")
     return 0
 
 
