@@ -21,6 +21,7 @@ import pandas as pd
 
 from ..errors import InputError
 from ..parallel import set_threads
+from .common import checked_numbers, input_errors
 from .ch4 import (MOLECULAR_DENSITY, THESIS_SECTION, _pattern_xy, _plt, _runs_text,
                   _save, _times_note, _write_csv, column_figure, mass_density_figure)
 
@@ -183,27 +184,24 @@ def main(argv=None):
     p.add_argument("--single-phase", required=True, metavar="SNAPSHOT.nc")
     p.add_argument("--out", required=True, metavar="CSV")
     args = parser.parse_args(argv)
-    try:
+    _checked_output(parser, args.out, ".png" if args.what in FIGURES else ".csv")
+    checked_numbers(parser, [("--thesis-times", getattr(args, "thesis_times", None), 0, False),
+                             ("--threads", getattr(args, "threads", None), 1, False)])
+    with input_errors(parser, "--threads: "):
         set_threads(getattr(args, "threads", None))
-    except InputError as err:
-        parser.error(str(err))
-    try:
+    with input_errors(parser, f"{args.what}: "):
         if args.what in FIGURES:
             func, _, _ = FIGURES[args.what]
-            _checked_output(parser, args.out, ".png")
             snaps = _snaps(parser, args.snapshots)
             for s in (snaps if args.what in ("fig6_1", "fig6_2") else snaps[:1]):
                 _cold(s)
             options = {"thesis_times": tuple(args.thesis_times)} if args.thesis_times else {}
             func(snaps, args.out, **options)
         else:
-            _checked_output(parser, args.out, ".csv")
             two, one = _snaps(parser, [args.two_phase], "--two-phase")[0], \
                 _snaps(parser, [args.single_phase], "--single-phase")[0]
             _cold(two)
             _write_csv(two_phase_table(two, one), args.out)
-    except InputError as err:
-        parser.error(f"{args.what}: {err}")
     return 0
 
 
