@@ -97,7 +97,8 @@ def assert_same_run(a, b):
     log_b = np.genfromtxt(b / "run_log.csv", delimiter=",", names=True, dtype=None,
                           encoding=None)
     assert np.array_equal(log_a["time_myr"], log_b["time_myr"])  # one row per snapshot
-    assert np.array_equal(log_a["lz_total"], log_b["lz_total"])
+    for column in ("lz_total", "lz_external", "lz_drift", "momentum_drift", "mass_total"):
+        assert np.array_equal(log_a[column], log_b[column]), column
     assert not list(b.rglob(".*.tmp")) and not (b / "checkpoints").exists()
 
 

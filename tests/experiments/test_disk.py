@@ -117,3 +117,47 @@ def test_default_step_leaves_the_galactic_field_out():
     assert np.median(offset) < 0.05 * np.median(total.h)
     assert np.median(hydro.rho) == pytest.approx(np.median(total.rho), rel=2e-3)
     assert angular_momentum_z(hydro) == pytest.approx(angular_momentum_z(total), rel=1e-4)
+
+
+@pytest.mark.parametrize("timestepping, bound", [("global", 1e-14), ("individual", 1e-5)])
+def test_health_takes_out_the_spiral_torque(timestepping, bound):
+    """What the spiral gives the gas (`external_impulse`) accounts for the change of L_z and
+    momentum: to round-off on one global leapfrog step (kick-drift-kick changes x × v by
+    dt (x0 × a0 + x1 × a1)/2 and the SPH pair forces cancel), and to the block steps' drift
+    (measured 3e-6 of |L_z| in 8 Myr) on individual steps, where the torque itself changed
+    L_z by 6e-6."""
+    from galsph import units
+    from galsph.experiments.disk import health_reference, run_health, setup_disk
+
+    sim, _ = setup_disk(tiny_ics(), temperature=50.0, snapshot_every=8.0,
+                        timestepping=timestepping)
+    start = health_reference(sim)
+    sim.advance_to(8.0 / units.KPC_PER_KMS_IN_MYR)
+    row = run_health(sim, start)
+    assert row["lz_external"] / abs(start["lz"]) > 5e-6  # the torque is there to take out
+    assert abs(row["lz_drift"]) < bound and row["momentum_drift"] < bound
+    assert row["mass_total"] == start["mass"] and row["warnings"] == ""
+    assert row["h_ratio"] > 1 and row["dt_min_myr"] == pytest.approx(
+        2.0 / 2 ** row["deepest_bin"])
+
+
+def test_run_log_warns_when_a_drift_passes_its_bound(tmp_path, monkeypatch, caplog):
+    import galsph.experiments.disk as disk
+
+    run_disk(tiny_ics(), tmp_path / "a", t_end=4.0, snapshot_every=2.0, temperature=50.0)
+    log = read_csv_log(tmp_path / "a")
+    assert np.all(log["mass_total"] == log["mass_total"][0])
+    assert np.all(np.abs(log["lz_drift"]) < disk.LZ_DRIFT_BOUND)
+    assert not any(log["warnings"])
+    monkeypatch.setattr(disk, "LZ_DRIFT_BOUND", 1e-9)
+    with caplog.at_level("WARNING", logger="galsph.experiments.disk"):
+        run_disk(tiny_ics(), tmp_path / "b", t_end=4.0, snapshot_every=2.0, temperature=50.0)
+    log = read_csv_log(tmp_path / "b")
+    assert log["warnings"].iloc[0] == "" and "L_z drift" in log["warnings"].iloc[-1]
+    assert "exceeds 1e-09 of |L_z|" in caplog.text
+
+
+def read_csv_log(run_dir):
+    import pandas as pd
+
+    return pd.read_csv(run_dir / "run_log.csv", keep_default_na=False)

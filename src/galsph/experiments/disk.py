@@ -139,6 +139,51 @@ def angular_momentum_z(sim):
     return float(np.sum(sim.mass * (sim.x[:, 0] * sim.v[:, 1] - sim.x[:, 1] * sim.v[:, 0])))
 
 
+# a run log row warns when the numerical drift of L_z or of the momentum (what the external
+# field gave the gas taken out) exceeds these fractions of |L_z| and of sum m|v| at the start
+LZ_DRIFT_BOUND = 1e-2
+MOMENTUM_DRIFT_BOUND = 1e-2
+
+
+def health_reference(sim):
+    """The totals at the start of a run that `run_health` compares with."""
+    return {"mass": math.fsum(sim.mass), "momentum": sim.total_momentum(),
+            "lz": angular_momentum_z(sim),
+            "momentum_scale": float(np.sum(sim.mass * np.linalg.norm(sim.v, axis=1)))}
+
+
+def run_health(sim, start):
+    """The run log's health columns at a sync point, and the warnings they raise.
+
+    mass_total is summed exactly (math.fsum) and must not change.  L_z and the momentum change
+    physically by what the potential gives the gas (the spiral's torque: `external_impulse`);
+    what is left, over |L_z| and sum m|v| at the start, is the integration's drift (block
+    steps break the pairwise cancellation of the SPH forces).  Also the spread of h and the
+    deepest timestep bin (and its step in Myr).
+    """
+    impulse = sim.external_impulse()
+    mass = math.fsum(sim.mass)
+    lz_drift = ((angular_momentum_z(sim) - start["lz"] - impulse[3]) / abs(start["lz"])
+                if start["lz"] else 0.0)
+    p_drift = float(np.linalg.norm(sim.total_momentum() - start["momentum"] - impulse[:3])
+                    / start["momentum_scale"]) if start["momentum_scale"] else 0.0
+    deepest = int(sim.bin.max())
+    row = {"mass_total": mass, "lz_external": float(impulse[3]), "lz_drift": lz_drift,
+           "momentum_drift": p_drift, "h_ratio": float(sim.h.max() / sim.h.min()),
+           "deepest_bin": deepest,
+           "dt_min_myr": sim.params.dt_max / 2 ** deepest * units.KPC_PER_KMS_IN_MYR}
+    warnings = []
+    if mass != start["mass"]:
+        warnings.append(f"total mass changed from {start['mass']!r} to {mass!r} Msun")
+    if abs(lz_drift) > LZ_DRIFT_BOUND:
+        warnings.append(f"L_z drift {lz_drift:.3g} exceeds {LZ_DRIFT_BOUND:g} of |L_z|")
+    if p_drift > MOMENTUM_DRIFT_BOUND:
+        warnings.append(f"momentum drift {p_drift:.3g} exceeds {MOMENTUM_DRIFT_BOUND:g} of "
+                        "sum m|v|")
+    row["warnings"] = "; ".join(warnings)
+    return row
+
+
 def run_disk(ics, out_dir, t_end, snapshot_every=10.0, temperature=None, two_phase=False,
              potential_options=None, threads=None, progress=False, checkpoint_every=600.0,
              **sph_options):
@@ -148,7 +193,8 @@ def run_disk(ics, out_dir, t_end, snapshot_every=10.0, temperature=None, two_pha
     `potential` attribute, as written by `galsph ics`) unless `potential_options` are given.  Writes `snapshot_<t>Myr.nc` (variables of the
     snapshot schema plus `temperature` and `phase`, in DISK_UNITS), `run_log.csv`
     (one row per snapshot: wall time per Myr, evaluations, time spent in each pass since the
-    start or resume, timestep-bin histogram, neighbour statistics, total L_z) and checkpoints
+    start or resume, timestep-bin histogram, neighbour statistics, total L_z, and the
+    `run_health` columns, a row whose drift passes its bound warning in `warnings`) and checkpoints
     in `out_dir/checkpoints`, from which a killed run resumes (removed, with their folder, when
     the run completes).  Every snapshot written is also linked into `checkpoints/delivered/`,
     so that a resumed run restores the snapshots from before its checkpoint even when they
@@ -181,14 +227,15 @@ def run_disk(ics, out_dir, t_end, snapshot_every=10.0, temperature=None, two_pha
     prov = provenance(config)
     with run_lock(out_dir / "checkpoints"):
         _run_disk_locked(initial, config, prov, out_dir, times, temperature, two_phase, temp,
-                         ics_ds, pot, progress, checkpoint_every)
+                         ics_ds, pot, progress, checkpoint_every, health_reference(initial))
     shutil.rmtree(out_dir / "checkpoints", ignore_errors=True)
     return [snapshot_path(out_dir, t) for t in times]
 
 
 def _run_disk_locked(initial, config, prov, out_dir, times, temperature, two_phase, temp,
-                     ics_ds, pot, progress, checkpoint_every):
-    """The body of `run_disk`, with the run folder locked."""
+                     ics_ds, pot, progress, checkpoint_every, start):
+    """The body of `run_disk`, with the run folder locked; `start`: the `health_reference`
+    of the initial conditions."""
     phase = ics_ds["phase"].values if "phase" in ics_ds else np.zeros(initial.n, dtype=np.int8)
     log_path = out_dir / "run_log.csv"
     delivered = out_dir / "checkpoints" / "delivered"
@@ -238,9 +285,12 @@ def _run_disk_locked(initial, config, prov, out_dir, times, temperature, two_pha
                "lz_total": angular_momentum_z(sim), "neighbours_mean": round(stats["mean"], 2),
                "neighbours_min": stats["min"], "neighbours_max": stats["max"],
                **{f"t_{k}_s": round(v, 3) for k, v in sim.timers.items()},
-               "bins": " ".join(str(int(c)) for c in sim.bin_histogram())}
+               "bins": " ".join(str(int(c)) for c in sim.bin_histogram()),
+               **run_health(sim, start)}
         last.update(wall=now, t=t_myr)
         append_log_row(log_path, row)
+        if row["warnings"]:
+            log.warning("t = %.2f Myr: %s", t_myr, row["warnings"])
         log.info("t = %.2f Myr: %s", t_myr, {k: row[k] for k in ("wall_per_myr_s", "bins")})
 
     code_times = [t / units.KPC_PER_KMS_IN_MYR for t in times]

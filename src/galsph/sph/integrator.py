@@ -58,7 +58,10 @@ PER_PARTICLE = (
     "xb", "kx", "vb", "kv", "ub", "ku", "alb", "kal", "hb", "th",
     "tb", "next_eval", "bin", "phase",
     "acc", "dudt", "xsph", "dalpha", "mu_max", "neighbour_bin", "status",
+    "ext_rate", "ext_impulse",
 )
+# absent from checkpoints written before the external field's bookkeeping: read as zeros
+SINCE_EXTERNAL_BOOKKEEPING = ("ext_rate", "ext_impulse")
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
@@ -394,6 +397,9 @@ class Simulation:
         self.dudt, self.dalpha, self.mu_max = np.zeros(n), np.zeros(n), np.zeros(n)
         self.neighbour_bin = np.zeros(n, dtype=np.int64)
         self.status = np.zeros(n, dtype=np.int8)
+        # the external field per unit mass: (a_x, a_y, a_z, torque_z) over the current step
+        # (`_account_external`) and its time integral over the completed steps
+        self.ext_rate, self.ext_impulse = np.zeros((n, 4)), np.zeros((n, 4))
 
         if h is not None:
             h = per_particle(h)
@@ -537,6 +543,7 @@ class Simulation:
             xa = self.x[idx]
             ax, ay, az = self.external.acceleration(xa[:, 0], xa[:, 1], xa[:, 2],
                                                     self.time_of(tick))
+            self._account_external(tick, idx, xa, ax, ay, az)
             self.acc[idx, 0] += ax
             self.acc[idx, 1] += ay
             self.acc[idx, 2] += az
@@ -564,6 +571,23 @@ class Simulation:
         self.timers["force"] += t_force - t_nb2
         self.timers["integrate"] += (t_pred - t_start) + (t_end - t_force)
         return idx.size
+
+    def _account_external(self, tick, idx, xa, ax, ay, az):
+        """Add to `ext_impulse` what the external field gave, per unit mass, to the particles
+        whose step ends at `tick`: momentum and torque_z times the step, the rate taken as the
+        mean of the step's two ends for leapfrog (exact for L_z: a kick-drift-kick step changes
+        x × v by dt (x0 × a0 + x1 × a1) / 2) and at its midpoint for RK2 (second order)."""
+        rate = np.column_stack((ax, ay, az, xa[:, 0] * ay - xa[:, 1] * ax))
+        rate[self.fixed[idx]] = 0.0
+        dt = (tick - self.tb[idx]) * self.tick_dt  # the step that ends now (0 at the start)
+        if self.params.integrator == "rk2":
+            ending = self.phase[idx] == 0
+            done = idx[ending]
+            self.ext_impulse[done] += dt[ending, None] * self.ext_rate[done]
+            self.ext_rate[idx[~ending]] = rate[~ending]
+        else:
+            self.ext_impulse[idx] += 0.5 * dt[:, None] * (self.ext_rate[idx] + rate)
+            self.ext_rate[idx] = rate
 
     def _advance(self, tick, idx, active, c, acc_step, leaves, offs, slices):
         """Choose new bins for the particles starting a step among the active ones (`idx`, the
@@ -639,6 +663,11 @@ class Simulation:
     def total_momentum(self):
         return (self.mass[:, None] * self.v).sum(axis=0)
 
+    def external_impulse(self):
+        """Momentum (3) and L_z given to the gas by the external field over the completed
+        steps (all of them at a sync point): what the totals may change by physically."""
+        return (self.mass[:, None] * self.ext_impulse).sum(axis=0)
+
     def total_energy(self):
         """Kinetic + thermal (+ external potential if it has `phi`) energy."""
         e = 0.5 * np.sum(self.mass * np.sum(self.v ** 2, axis=1)) + np.sum(self.mass * self.u)
@@ -684,7 +713,7 @@ class Simulation:
             box_d = yaml.safe_load(attrs["box"])
             box = Box(tuple(box_d["kinds"]), tuple(box_d["lo"]), tuple(box_d["hi"]))
             missing = [name for name in (*PER_PARTICLE, "tree_diagonals_at_build")
-                       if name not in arrays]
+                       if name not in arrays and name not in SINCE_EXTERNAL_BOOKKEEPING]
         except (KeyError, ValueError, TypeError, yaml.YAMLError) as exc:
             raise InputError(f"{path} is not a galsph checkpoint ({exc})") from None
         if missing:
@@ -710,6 +739,8 @@ class Simulation:
         sim.n_woken = int(attrs.get("n_woken", 0))  # checkpoints from before the wake-up
         sim.h_floor = float(attrs["h_floor"])
         sim.timers = {"neighbours": 0.0, "density": 0.0, "force": 0.0, "integrate": 0.0}
+        for name in SINCE_EXTERNAL_BOOKKEEPING:
+            arrays.setdefault(name, np.zeros((sim.n, 4)))
         for name in PER_PARTICLE:
             setattr(sim, name, np.ascontiguousarray(arrays[name]))
         sim.tree = KDTree(sim.n, params.leaf_size)
