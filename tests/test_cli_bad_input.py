@@ -174,6 +174,9 @@ TABLE = [
     ("clumps-snapshot-is-h2", ["clumps", "--h2", "{f}/h2.nc", "--time", "10", "--method", "cf1",
                                "--snapshot", "{f}/h2.nc", "--out", "c.nc"],
      ["--snapshot", "not a disk snapshot", "'x'", "an H2 post-processing result"]),
+    ("clumps-out-is-input", ["clumps", "--h2", "{f}/h2.nc", "--time", "10", "--method", "cf1",
+                             "--snapshot", "{f}/run/snapshot_0010.00Myr.nc", "--out",
+                             "{f}/h2.nc"], ["--out", "would overwrite the --h2 input"]),
     ("clumps-out-read-only", ["clumps", "--h2", "{f}/h2.nc", "--time", "10", "--method", "cf1",
                               "--snapshot", "{f}/run/snapshot_0010.00Myr.nc", "--out",
                               "ro/c.nc"], ["--out", "cannot create files"]),
@@ -185,11 +188,13 @@ def read_only_case(args):
 
 
 @pytest.fixture(scope="module")
-def table_runs(files, inputs, tmp_path_factory):
-    """Each row of TABLE run in its own folder, which holds a regular file `afile` and a
-    read-only folder `ro`: {id: (result, folder listing before, after)}. Two at a time: each
+def table_runs(request, files, inputs, tmp_path_factory):
+    """Each selected row of TABLE run in its own folder, which holds a regular file `afile` and
+    a read-only folder `ro`: {id: (result, folder listing before, after)}. Two at a time: each
     command spends most of its second starting up."""
     base = tmp_path_factory.mktemp("work")
+    selected = {item.callspec.id for item in request.session.items
+                if getattr(item, "originalname", "") == TABLE_TEST}
 
     def run(row):
         name, args, _ = row
@@ -207,9 +212,13 @@ def table_runs(files, inputs, tmp_path_factory):
             (work / "ro").chmod(0o700)
         return name, (result, before, after)
 
-    rows = [row for row in TABLE if not (ROOT and read_only_case(row[1]))]
+    rows = [row for row in TABLE
+            if row[0] in selected and not (ROOT and read_only_case(row[1]))]
     with ThreadPoolExecutor(2) as pool:
         return dict(pool.map(run, rows))
+
+
+TABLE_TEST = "test_bad_input_one_line_exit_2_nothing_written"
 
 
 @pytest.mark.parametrize("args, fragments", [row[1:] for row in TABLE],

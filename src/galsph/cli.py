@@ -1125,6 +1125,10 @@ def _run_clumps(args):
         if not snap.is_file():
             p.error(f"no snapshot at {args.time:g} Myr: {snap} does not exist (give --snapshot "
                     "or --run-dir)")
+    written = {out.absolute(), out.with_suffix(".csv").absolute()}
+    for name, path in (("--h2", args.h2), (flag, snap)):
+        if Path(path).absolute() in written:
+            p.error(f"--out {args.out}: would overwrite the {name} input {path}")
     snapshot = _read_input(p, flag, snap, read_snapshot)
     try:
         ds = cloud_catalogue(h2, snapshot, args.method, time_myr=args.time,
