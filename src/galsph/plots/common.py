@@ -67,7 +67,7 @@ def checked_numbers(parser, checks):
         if value is None:
             continue
         for v in (value if isinstance(value, (list, tuple)) else [value]):
-            _finite_number(parser, flag, float(v), minimum, strict)
+            _finite_number(parser, flag, v if isinstance(v, int) else float(v), minimum, strict)
 
 
 def read_input(flag, path, kind=None, variables=(), attrs=(), expected=None):
