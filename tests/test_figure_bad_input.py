@@ -92,6 +92,8 @@ def bad(tmp_path_factory):
     p["ro"].chmod(0o500)
     p["manifest_bad"] = d / "figures.yaml"
     p["manifest_bad"].write_text("figures: [unclosed\n")
+    p["manifest_csv"] = d / "corrupt-table.yaml"  # an entry whose built table is not CSV
+    p["manifest_csv"].write_text("figures:\n  - {id: fig4_3, output: binary.csv}\n")
     yield p
     p["ro"].chmod(0o700)
 
@@ -238,6 +240,8 @@ CASES = [
      ["--manifest", "missing.csv"]),
     ("report-manifest-not-yaml", "report", "--manifest {manifest_bad} --out {out}/index.html",
      ["--manifest", "figures.yaml", "YAML"]),
+    ("report-table-corrupt", "report", "--manifest {manifest_csv} --root {dir} "
+     "--out {out}/index.html", ["manifest entry fig4_3", "binary.csv", "not a readable CSV"]),
     ("report-root-file", "report", "--root {afile} --out {out}/index.html", ["--root", "afile"]),
     ("report-out-read-only", "report", "--out {ro}/index.html", ["--out", "read-only"]),
 ]

@@ -24,7 +24,7 @@ import yaml
 
 from . import __version__
 from .errors import InputError
-from .io import atomic_write, git_commit, read_csv
+from .io import atomic_write, git_commit
 
 MAX_ROWS = 40  # rows of a numbers table shown on the page (the CSV holds them all)
 TEX = {r"\alpha": "α", r"\beta": "β", r"\sigma": "σ", r"\Sigma": "Σ", r"\odot": "☉",
@@ -106,9 +106,12 @@ def csv_provenance(path):
     return lines
 
 
-def table_html(path, max_rows=MAX_ROWS):
-    """A CSV as an HTML table (its first `max_rows` rows, and how many more the file holds)."""
-    frame = read_csv(path)
+def table_html(path, max_rows=MAX_ROWS, what="table"):
+    """A CSV as an HTML table (its first `max_rows` rows, and how many more the file holds);
+    InputError (naming `what`, the manifest entry) if the file is not a readable CSV table."""
+    from .plots.common import read_table
+
+    frame = read_table(what, path)
     more = len(frame) - max_rows
     body = "<div class='wide'>" + frame.head(max_rows).to_html(
         index=False, na_rep="", escape=True, border=0, float_format=lambda v: f"{v:.4g}") + "</div>"
@@ -159,14 +162,14 @@ def entry_html(entry, root, page_dir, extra=False):
                          "</p>")
         provenance = [meta.get("Source", ""), meta.get("Comment", "")]
     else:
-        parts.append(table_html(output))
+        parts.append(table_html(output, what=f"manifest entry {ident}"))
         provenance = csv_provenance(output)
     numbers = root / entry["numbers"] if entry.get("numbers") else None
     if numbers is not None and numbers.is_file() and numbers != output:
         parts.append("<p class='caption'><b>The thesis's numbers beside ours</b> "
                      f"(<a href='{_link(numbers, page_dir)}'>{html.escape(numbers.name)}</a>):"
                      "</p>")
-        parts.append(table_html(numbers))
+        parts.append(table_html(numbers, what=f"manifest entry {ident} (numbers)"))
     provenance = [p for p in provenance if p]
     if provenance:
         parts.append("<p class='prov'>" + "<br>".join(html.escape(p) for p in provenance)
@@ -245,7 +248,10 @@ def main(argv=None):
         load_manifest(args.manifest)  # before anything is read or written
     except InputError as err:
         parser.error(" ".join(f"--manifest {err}".split()))
-    counts = build_report(args.manifest, args.out, args.root, args.label)
+    try:  # a built table that is not a readable CSV stops the page before it is written
+        counts = build_report(args.manifest, args.out, args.root, args.label)
+    except InputError as err:
+        parser.error(" ".join(str(err).split()))
     print(f"wrote {args.out}: {counts['reproduced']} built, {counts['missing']} not built, "
           f"{counts['not-reproduced']} not reproduced", file=sys.stderr)
     return 0

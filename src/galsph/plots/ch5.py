@@ -73,7 +73,8 @@ H2_VARIABLES = ("time", "particle", "h2_fraction")  # every use, and what each a
 H2_USES = {"snapshot": ("disk_mass_factor",),  # snapshot_with_h2
            "fig6_4": ("disk_mass_factor", "h2_mass_fraction"),
            "fig5_10": ("disk_mass_factor", "photodissociation_factor"),
-           "series": ("h2_mass_fraction",),  # fig5_4, h2_variants, h2_resolution, h2_summary, fig6_6
+           # fig5_4, h2_variants, h2_resolution, h2_summary and fig6_6:
+           "series": ("h2_mass_fraction",),
            "sweep": ("h2_mass_fraction", "h2_mass", "gas_mass", "disk_mass_factor",
                      "photodissociation_factor")}  # sweep_table (Figs 5.8, 5.9)
 PARCEL_VARIABLES = ("h2_over_np",)

@@ -7,8 +7,8 @@ from pathlib import Path
 
 from .. import __version__
 from ..errors import InputError
-from ..io import (DATASET_KINDS, atomic_write, command_line, describe_dataset, git_commit,  # noqa: F401
-                  read_csv, read_dataset, write_csv)
+from ..io import (DATASET_KINDS, atomic_write, command_line,  # noqa: F401 (re-exported)
+                  describe_dataset, git_commit, read_csv, read_dataset, write_csv)
 
 
 def pyplot():
