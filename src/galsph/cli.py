@@ -963,9 +963,14 @@ def _run_h2(args):
     _set_threads(p, args.threads)
 
     from galsph.errors import InputError
-    from galsph.experiments.h2 import post_process
+    from galsph.experiments.h2 import check_series, post_process, snapshot_series
     from galsph.io import write_dataset
 
+    try:
+        series = snapshot_series(args.run_dir)
+    except InputError as err:
+        p.error(str(err))
+    _read_input(p, "--run-dir", series, check_series)  # every snapshot, before computing
     try:
         ds = post_process(args.run_dir, args.disk_mass_factor, args.photodissociation_factor,
                           params=params, column=args.column, column_time=args.column_time,
