@@ -161,6 +161,8 @@ CASES = [
      "--out {out}/f.png", ["--snapshots", "catalogue.nc", "cloud catalogue"]),
     ("ch5-runs-text", "ch5", "fig5_4 --runs A={text_nc} --out {out}/f.png",
      ["--runs", "text.nc"]),
+    ("ch5-reference", "ch5", "h2_variants --runs A={h2} --reference B --out {out}/f.png",
+     ["--reference", "B"]),
     ("ch5-runs-label", "ch5", "fig5_4 --runs {h2} --out {out}/f.png", ["--runs", "LABEL=FILE"]),
     ("ch5-sweep-lacks", "ch5", "fig5_8 --sweep {h2} --out {out}/f.png",
      ["--sweep", "h2.nc", "'h2_mass'", "'gas_mass'"]),

@@ -73,8 +73,9 @@ H2_VARIABLES = ("time", "particle", "h2_fraction")  # every use, and what each a
 H2_USES = {"snapshot": ("disk_mass_factor",),  # snapshot_with_h2
            "fig6_4": ("disk_mass_factor", "h2_mass_fraction"),
            "fig5_10": ("disk_mass_factor", "photodissociation_factor"),
-           # fig5_4, h2_variants, h2_resolution, h2_summary and fig6_6:
+           # fig5_4, h2_resolution, h2_summary and fig6_6:
            "series": ("h2_mass_fraction",),
+           "h2_variants": ("h2_mass_fraction", "column_length_median"),
            "sweep": ("h2_mass_fraction", "h2_mass", "gas_mass", "disk_mass_factor",
                      "photodissociation_factor")}  # sweep_table (Figs 5.8, 5.9)
 PARCEL_VARIABLES = ("h2_over_np",)
@@ -951,8 +952,13 @@ def _dispatch(args, parser):
         fig5_3(h2, snapshot_with_h2(args.snapshots[0], h2), args.out,
                tuple(args.point) if args.point else None)
     elif what in ("fig5_4", "h2_variants", "h2_resolution", "h2_summary"):
-        items = [(label, load_h2(path, "--runs", "series"))
-                 for label, path in _labelled(args.runs, parser, "--runs")]
+        runs = _labelled(args.runs, parser, "--runs")
+        if what == "h2_variants" and args.reference is not None and \
+                args.reference not in [label for label, _ in runs]:
+            parser.error(f"--reference {args.reference}: not a label of --runs "
+                         f"({', '.join(label for label, _ in runs)})")
+        items = [(label, load_h2(path, "--runs", what if what == "h2_variants" else "series"))
+                 for label, path in runs]
         if what == "fig5_4":
             fig5_4(items, args.out)
         elif what == "h2_variants":
