@@ -511,8 +511,8 @@ def _run_ics(args):
     from galsph.experiments.disk_ics import check_settled, make_disk_ics
     from galsph.io import read_dataset, write_dataset
 
+    settled = _read_input(p, "--settled", args.settled, read_dataset)
     try:
-        settled = read_dataset(args.settled)
         check_settled(settled)
     except InputError as err:
         p.error(f"--settled {args.settled}: {err}".replace("\n", " "))
