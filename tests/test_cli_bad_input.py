@@ -85,6 +85,8 @@ TABLE = [
      ["--out", "is not a folder"]),
     ("shocktube-out-read-only", ["shocktube", *SHOCK, "--out", "ro/run.nc"],
      ["--out", "cannot create files"]),
+    ("shocktube-out-sysfs", ["shocktube", *SHOCK, "--out", "/sys/galsph/run.nc"],
+     ["--out", "cannot create files under /sys"]),
     ("shocktube-history-read-only", ["shocktube", *SHOCK, "--out", "run.nc", "--history",
                                      "ro/h.nc"], ["--history", "cannot create files"]),
     ("shocktube-checkpoint-under-file", ["shocktube", *SHOCK, "--out", "run.nc",
@@ -107,6 +109,8 @@ TABLE = [
                                "--out-dir", "d"], ["--two-phase", "single temperature"]),
     ("disk-out-under-file", ["disk", "--ics", "{f}/ics.nc", "--temperature", "50", "--t-end",
                              "10", "--out-dir", "afile/d"], ["--out-dir", "is not a folder"]),
+    ("disk-out-sysfs", ["disk", "--ics", "{f}/ics.nc", "--temperature", "50", "--t-end", "10",
+                        "--out-dir", "/sys/galsph/d"], ["--out-dir", "cannot create files"]),
     ("disk-out-read-only", ["disk", "--ics", "{f}/ics.nc", "--temperature", "50", "--t-end",
                             "10", "--out-dir", "ro/d"], ["--out-dir", "cannot create files"]),
     # chapter2
@@ -187,6 +191,16 @@ def read_only_case(args):
     return any(a.startswith("ro/") for a in args)
 
 
+def skipped(args):
+    """Why a row cannot run here, or None: root writes under a read-only folder anyway; sysfs
+    (where not even root can create a file) is Linux's."""
+    if ROOT and read_only_case(args):
+        return "root can write under a read-only folder"
+    if any(a.startswith("/sys/") for a in args) and not Path("/sys/kernel").is_dir():
+        return "no sysfs here"
+    return None
+
+
 @pytest.fixture(scope="module")
 def table_runs(request, files, inputs, tmp_path_factory):
     """Each selected row of TABLE run in its own folder, which holds a regular file `afile` and
@@ -213,7 +227,7 @@ def table_runs(request, files, inputs, tmp_path_factory):
         return name, (result, before, after)
 
     rows = [row for row in TABLE
-            if row[0] in selected and not (ROOT and read_only_case(row[1]))]
+            if row[0] in selected and not skipped(row[1])]
     with ThreadPoolExecutor(2) as pool:
         return dict(pool.map(run, rows))
 
@@ -224,8 +238,8 @@ TABLE_TEST = "test_bad_input_one_line_exit_2_nothing_written"
 @pytest.mark.parametrize("args, fragments", [row[1:] for row in TABLE],
                          ids=[row[0] for row in TABLE])
 def test_bad_input_one_line_exit_2_nothing_written(request, files, inputs, args, fragments):
-    if ROOT and read_only_case(args):
-        pytest.skip("root can write under a read-only folder")
+    if skipped(args):
+        pytest.skip(skipped(args))
     result, before, after = request.getfixturevalue("table_runs")[request.node.callspec.id]
     assert result.returncode == 2, result.stderr
     lines = result.stderr.splitlines()
