@@ -5,8 +5,8 @@ nothing written.
 Each case runs `python -m galsph.plots.<name> ...` (or `python -m galsph.report`) in a
 subprocess, as the workflow's rules do, on tiny bad inputs made once for the module: a file
 that does not exist, a text file named .nc, a truncated netCDF file, a dataset of the wrong
-kind (a cloud catalogue where a disk snapshot is wanted, a disk snapshot where an H2 result or
-a catalogue is wanted), CSV tables that are not CSV or lack columns; outputs under a read-only
+kind (a cloud catalogue or a Chapter 3 snapshot where a disk snapshot is wanted, a disk
+snapshot where an H2 result or a catalogue is wanted), CSV tables that are not CSV or lack columns; outputs under a read-only
 folder or under an existing regular file; and non-finite or out-of-range numbers.
 """
 import importlib
@@ -66,6 +66,10 @@ def bad(tmp_path_factory):
     p["text_nc"].write_text("this is a text file, not netCDF\n")
     write_dataset(_disk(), d / "disk.nc")
     p["disk"] = d / "disk.nc"
+    chapter3 = _disk()  # a snapshot's variables, but of a Chapter 3 run
+    chapter3.attrs["experiment"] = "chapter3"
+    write_dataset(chapter3, d / "chapter3.nc")
+    p["chapter3"] = d / "chapter3.nc"
     write_dataset(_catalogue(), d / "catalogue.nc")
     p["catalogue"] = d / "catalogue.nc"
     write_dataset(_h2(), d / "h2.nc")
@@ -136,6 +140,8 @@ CASES = [
      ["--t-end", "inf"]),
     ("ch4-snapshot-wrong-kind", "ch4", "fig4_7 --snapshots {catalogue} --out {out}/f.png",
      ["--snapshots", "catalogue.nc", "cloud catalogue"]),
+    ("ch4-snapshot-chapter3", "ch4", "fig4_7 --snapshots {chapter3} --out {out}/f.png",
+     ["--snapshots", "chapter3.nc", "Chapter 3 snapshot"]),
     ("ch4-snapshot-truncated", "ch4",
      "disk_summary --ring-snapshots {trunc} --spur-snapshots {trunc} --out {out}/t.csv",
      ["--ring-snapshots", "truncated.nc"]),
@@ -219,6 +225,8 @@ CASES = [
      "--out {out}/f.png", ["--catalogue", "disk.nc", "disk snapshot"]),
     ("lv-snapshot-wrong-kind", "lv", "fig5_11 --catalogue {catalogue} --snapshot {catalogue} "
      "--out {out}/f.png", ["--snapshot", "catalogue.nc", "cloud catalogue"]),
+    ("lv-snapshot-chapter3", "lv", "fig5_11 --catalogue {catalogue} --snapshot {chapter3} "
+     "--out {out}/f.png", ["--snapshot", "chapter3.nc", "Chapter 3 snapshot"]),
     ("lv-survey-binary", "lv", "fig5_11 --catalogue {catalogue} --snapshot {disk} "
      "--survey {binary_csv} --out {out}/f.png", ["survey", "binary.csv"]),
     ("lv-wedge-nan", "lv", "fig5_11 --catalogue {catalogue} --snapshot {disk} "

@@ -43,7 +43,7 @@ import pandas as pd
 from .. import units
 from ..errors import InputError
 from ..parallel import set_threads
-from .common import checked_numbers, input_errors, read_table
+from .common import check_snapshot, checked_numbers, input_errors, read_table
 from ..potentials import GalacticPotential
 from .common import pyplot as _plt, save_png as _save, write_csv as _write_csv
 
@@ -214,15 +214,12 @@ class Snap:
     """A disk snapshot with the name of its run (its folder) and its path."""
 
     def __init__(self, path, ds=None):
-        from ..io import DATASET_KINDS, read_dataset, require
+        from ..io import read_dataset
 
         self.path = Path(path)
         self.run = self.path.parent.name
-        if ds is None:
-            ds = read_dataset(path, DATASET_KINDS["disk"], SNAPSHOT_VARIABLES)
-        else:
-            require(ds, path, DATASET_KINDS["disk"], SNAPSHOT_VARIABLES)
-        self.ds = ds
+        self.ds = check_snapshot(read_dataset(path) if ds is None else ds, path,
+                                 SNAPSHOT_VARIABLES)
         self.time = float(self.ds.attrs.get("time", 0.0))
         self.n = int(self.ds.sizes["particle"])
 

@@ -35,7 +35,7 @@ import pandas as pd
 
 from .. import units
 from ..errors import InputError
-from .common import (DATASET_KINDS, checked_numbers, checked_output, input_errors, read_input,
+from .common import (checked_numbers, checked_output, input_errors, read_input, read_snapshot,
                      read_table, pyplot as _plt, save_png as _save, write_csv as _write_csv)
 
 NUMBER_COLUMNS = ["figure", "quantity", "thesis", "thesis_n", "galsph", "galsph_n", "units",
@@ -105,8 +105,7 @@ def time_index(ds, t):
 def snapshot_with_h2(snapshot_path, h2, flag="--snapshots"):
     """The snapshot at `snapshot_path` in id order, with the H2 fraction `f` of its time from
     `h2`, rho in g cm^-3 (times the disk-mass factor) and mass in Msun (times the factor)."""
-    snap = read_input(flag, snapshot_path, None, SNAPSHOT_VARIABLES, ("time",),
-                      expected=DATASET_KINDS["disk"]).sortby("particle")
+    snap = read_snapshot(flag, snapshot_path, SNAPSHOT_VARIABLES, ("time",)).sortby("particle")
     t = float(snap.attrs.get("time", np.nan))
     k = time_index(h2, t)
     if snap.sizes["particle"] != h2.sizes["particle"] or np.any(

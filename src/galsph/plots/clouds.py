@@ -34,7 +34,7 @@ import pandas as pd
 
 from ..errors import InputError
 from .ch5 import _write_numbers, draw_h2_map, load_h2, snapshot_with_h2
-from .common import (DATASET_KINDS, checked_numbers, input_errors, read_input, read_table,
+from .common import (checked_numbers, input_errors, read_input, read_snapshot, read_table,
                      pyplot as _plt, save_png as _save, write_csv as _write_csv)
 
 T_SPLIT = 1000.0  # K: the cold (100 K) phase below, the warm (10^4 K) above (as plots.ch6)
@@ -77,10 +77,9 @@ def load_frame(snapshot, h2=None, flag="--snapshot"):
     fraction f when an H2 dataset is given)."""
     if h2 is not None:
         return snapshot_with_h2(snapshot, h2, flag)
-    snap = read_input(flag, snapshot, None, SNAPSHOT_VARIABLES, expected=DATASET_KINDS["disk"])
+    snap = read_snapshot(flag, snapshot, SNAPSHOT_VARIABLES)
     if "particle" not in snap.dims:
-        raise InputError(f"{flag}: {snapshot} is not {DATASET_KINDS['disk']} (no dimension "
-                         "`particle`)")
+        raise InputError(f"{flag}: {snapshot} is not a disk snapshot (no dimension `particle`)")
     snap = snap.sortby("particle")
     n = snap.sizes["particle"]
     return {"t": float(snap.attrs.get("time", np.nan)), "x": snap["x"].values,

@@ -1,14 +1,14 @@
 """What every figure module shares: a headless pyplot, the atomic PNG write with the figure's
 caption and provenance in its metadata, the atomic write of the CSV a figure plots, and the
 command lines' checks of their inputs and outputs (`input_errors`, `checked_output`,
-`checked_numbers`, `read_input`, `read_table`)."""
+`checked_numbers`, `read_input`, `read_snapshot`/`check_snapshot`, `read_table`)."""
 import contextlib
 from pathlib import Path
 
 from .. import __version__
 from ..errors import InputError
 from ..io import (DATASET_KINDS, atomic_write, command_line,  # noqa: F401 (re-exported)
-                  describe_dataset, git_commit, read_csv, read_dataset, write_csv)
+                  describe_dataset, git_commit, read_csv, read_dataset, require, write_csv)
 
 
 def pyplot():
@@ -83,6 +83,32 @@ def read_input(flag, path, kind=None, variables=(), attrs=(), expected=None):
     except InputError as err:
         raise InputError(f"{flag}: {err}") from None
     return ds
+
+
+# the products a figure may take as a disk snapshot (a file without an `experiment` attribute
+# is taken on its variables alone)
+SNAPSHOT_KINDS = ("disk", "disk_ics", "synthetic-disk")
+
+
+def check_snapshot(ds, path, variables=(), attrs=()):
+    """InputError unless dataset `ds` (read from `path`) is a disk snapshot with `variables`
+    and `attrs`: another galsph product (a Chapter 3 or shock-tube snapshot has the same
+    variables) is refused by its `experiment` attribute."""
+    expected = DATASET_KINDS["disk"]
+    require(ds, path, expected, variables, attrs)
+    kind = str(ds.attrs.get("experiment", ""))
+    if kind in DATASET_KINDS and kind not in SNAPSHOT_KINDS:
+        raise InputError(f"{path} is not {expected} (it is {DATASET_KINDS[kind]})")
+    return ds
+
+
+def read_snapshot(flag, path, variables=(), attrs=()):
+    """The disk snapshot at `path` (option `flag`) with `variables` and `attrs`; InputError
+    naming the flag, the file and what is missing or what the file is."""
+    try:
+        return check_snapshot(read_dataset(path), path, variables, attrs)
+    except InputError as err:
+        raise InputError(f"{flag}: {err}") from None
 
 
 def read_table(flag, path, columns=(), **options):

@@ -20,8 +20,7 @@ import pandas as pd
 from ..analysis.radial_profile import METRICS, phantom_reference, ring_metrics, \
     surface_density_profile
 from ..errors import InputError
-from .common import (DATASET_KINDS, checked_output, input_errors, pyplot, read_input, save_png,
-                     write_csv)
+from .common import checked_output, input_errors, pyplot, read_snapshot, save_png, write_csv
 
 SNAPSHOT_VARIABLES = ("x", "y", "mass")  # what a snapshot (--snapshots) must hold
 
@@ -35,8 +34,7 @@ def snapshot_rings(path):
     from ..analysis.pattern import snapshot_potential, snapshot_time
     from ..potentials import potential_name
 
-    ds = read_input("--snapshots", path, None, SNAPSHOT_VARIABLES,
-                    expected=DATASET_KINDS["disk"])
+    ds = read_snapshot("--snapshots", path, SNAPSHOT_VARIABLES)
     pot = snapshot_potential(ds)
     x, y, mass = ds["x"].values, ds["y"].values, ds["mass"].values
     row = {"source": "galsph", "run": Path(path).parent.name,

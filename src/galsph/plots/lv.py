@@ -31,7 +31,7 @@ import pandas as pd
 
 from ..analysis import lv
 from .ch5 import _write_numbers
-from .common import (DATASET_KINDS, checked_numbers, checked_output, input_errors, read_input,
+from .common import (checked_numbers, checked_output, input_errors, read_input, read_snapshot,
                      pyplot as _plt, save_png as _save, write_csv as _write_csv)
 
 # what the inputs must hold: a cloud catalogue with its members (--catalogue) and a disk
@@ -237,8 +237,7 @@ def main(argv=None):
     with input_errors(parser, f"{args.what}: "):
         cat = lv.check_catalogue(read_input("--catalogue", args.catalogue, "clumps",
                                             CATALOGUE_VARIABLES))
-        snap = read_input("--snapshot", args.snapshot, None, SNAPSHOT_VARIABLES,
-                          expected=DATASET_KINDS["disk"])
+        snap = read_snapshot("--snapshot", args.snapshot, SNAPSHOT_VARIABLES)
         potential = snapshot_potential(snap)
         survey = None
         if args.survey:
