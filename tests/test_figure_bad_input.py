@@ -2,17 +2,21 @@
 (`galsph: error: ...`) naming the bad option, file or missing variable, exit status 2, and
 nothing written.
 
-Each case runs `python -m galsph.plots.<name> ...` (or `python -m galsph.report`) in a
-subprocess, as the workflow's rules do, on tiny bad inputs made once for the module: a file
-that does not exist, a text file named .nc, a truncated netCDF file, a dataset of the wrong
-kind (a cloud catalogue or a Chapter 3 snapshot where a disk snapshot is wanted, a disk
-snapshot where an H2 result or a catalogue is wanted), CSV tables that are not CSV or lack columns; outputs under a read-only
-folder or under an existing regular file; and non-finite or out-of-range numbers.
+The table of cases runs through each command's main() in this process (fast), and its first
+case per command again as the workflow's rules run it, `python -m galsph.plots.<name> ...` (or
+`python -m galsph.report`) in a subprocess. The bad inputs are tiny and made once for the
+module: a file that does not exist, a text file named .nc, a truncated netCDF file, a dataset
+of the wrong kind (a cloud catalogue or a Chapter 3 snapshot where a disk snapshot is wanted, a
+disk snapshot where an H2 result or a catalogue is wanted), CSV tables that are not CSV or lack
+columns; outputs under a read-only folder (under /sys when the suite runs as root) or under an
+existing regular file; and non-finite or out-of-range numbers.
 """
 import importlib
 import os
 import subprocess
 import sys
+import tempfile
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -91,15 +95,18 @@ def bad(tmp_path_factory):
     write_dataset(_catalogue(), p["wrong_run"] / "t0.000.nc")
     p["empty_run"] = d / "empty-run"
     p["empty_run"].mkdir()
-    p["ro"] = d / "read-only"
-    p["ro"].mkdir()
-    p["ro"].chmod(0o500)
+    # a folder no file can be created in: read-only to us, or (root writes anywhere) one
+    # under /sys where the suite runs as root, as in containers
+    ro = d / "read-only"
+    ro.mkdir()
+    ro.chmod(0o500)
+    p["ro"] = ro if os.geteuid() != 0 else Path("/sys/galsph-test-out")
     p["manifest_bad"] = d / "figures.yaml"
     p["manifest_bad"].write_text("figures: [unclosed\n")
     p["manifest_csv"] = d / "corrupt-table.yaml"  # an entry whose built table is not CSV
     p["manifest_csv"].write_text("figures:\n  - {id: fig4_3, output: binary.csv}\n")
     yield p
-    p["ro"].chmod(0o700)
+    ro.chmod(0o700)
 
 
 # (id, module, arguments, words the one line must hold); {name} is a path of `bad`, {out} a
@@ -121,7 +128,7 @@ CASES = [
      ["--mass-loading", "missing.csv"]),
     ("ch3-out-under-file", "ch3", "fig3_12 --out {afile}/f.png", ["--out", "afile"]),
     ("ch3-out-read-only", "ch3", "ch3_fractals --n-seeds 2 --out {ro}/t.csv",
-     ["--out", "read-only"]),
+     ["--out", "cannot create files"]),
     ("ch3-out-suffix", "ch3", "fig3_12 --out {out}/f.csv", ["--out", ".png"]),
     ("ch3-fit-max-nan", "ch3", "fig3_4 --fit-max nan --out {out}/f.png", ["--fit-max", "nan"]),
     ("ch3-n-collisions", "ch3", "fig3_16 --n-collisions 0 --out {out}/f.png",
@@ -129,7 +136,7 @@ CASES = [
     ("ch3-n-seeds", "ch3", "ch3_fractals --n-seeds 0 --out {out}/t.csv", ["--n-seeds", "0"]),
     # --- Chapter 4
     ("ch4-spacing-nan", "ch4", "fig4_1 --spacing nan --out {out}/f.png", ["--spacing", "nan"]),
-    ("ch4-fig4_1-read-only", "ch4", "fig4_1 --out {ro}/f.png", ["--out", "read-only"]),
+    ("ch4-fig4_1-read-only", "ch4", "fig4_1 --out {ro}/f.png", ["--out", "cannot create files"]),
     ("ch4-potential-under-file", "ch4", "potential_table --out {afile}/t.csv",
      ["--out", "afile"]),
     ("ch4-settled-wrong-kind", "ch4", "fig4_2 --settled {catalogue} --out {out}/f.png",
@@ -173,7 +180,7 @@ CASES = [
     ("ch5-sweep-lacks", "ch5", "fig5_8 --sweep {h2} --out {out}/f.png",
      ["--sweep", "h2.nc", "'h2_mass'", "'gas_mass'"]),
     ("ch5-out-read-only", "ch5", "fig5_4 --runs A={h2} --out {ro}/f.png",
-     ["--out", "read-only"]),
+     ["--out", "cannot create files"]),
     ("ch5-out-suffix", "ch5", "h2_summary --runs A={h2} --out {out}/t.png", ["--out", ".csv"]),
     ("ch5-t-max-nan", "ch5", "h2_resolution --runs A={h2} --t-max nan --out {out}/f.png",
      ["--t-max", "nan"]),
@@ -201,7 +208,7 @@ CASES = [
     ("ch6_h2-runs-missing", "ch6_h2", "fig6_6 --runs A={missing} --out {out}/f.png",
      ["--runs", "missing.nc"]),
     ("ch6_h2-out-read-only", "ch6_h2", "fig6_6 --runs A={h2} --out {ro}/f.png",
-     ["--out", "read-only"]),
+     ["--out", "cannot create files"]),
     ("ch6_h2-out-under-file", "ch6_h2", "fig6_5 --h2 {h2} --snapshots {disk} "
      "--out {afile}/f.png", ["--out", "afile"]),
     ("ch6_h2-snapshot-truncated", "ch6_h2", "fig6_5 --h2 {h2} --snapshots {trunc} "
@@ -212,7 +219,7 @@ CASES = [
     ("disk_rings-text", "disk_rings", "--snapshots {text_nc} --out {out}/f.png",
      ["--snapshots", "text.nc"]),
     ("disk_rings-read-only", "disk_rings", "--snapshots {disk} --out {ro}/f.png",
-     ["--out", "read-only"]),
+     ["--out", "cannot create files"]),
     # --- cloud mass spectra
     ("cloud_spectra-wrong-kind", "cloud_spectra", "fig6_12 --catalogues {disk} --out {out}/f.png",
      ["--catalogues", "disk.nc", "disk snapshot"]),
@@ -244,7 +251,7 @@ CASES = [
     ("clouds-spectra-binary", "clouds", "clumps_summary --catalogues {catalogue} "
      "--spectra {binary_csv} --out {out}/t.csv", ["--spectra", "binary.csv"]),
     ("clouds-read-only", "clouds", "clumps_resolution --catalogues {catalogue} "
-     "--out {ro}/t.csv", ["--out", "read-only"]),
+     "--out {ro}/t.csv", ["--out", "cannot create files"]),
     # --- the report page
     ("report-manifest-missing", "report", "--manifest {missing_csv} --out {out}/index.html",
      ["--manifest", "missing.csv"]),
@@ -253,8 +260,20 @@ CASES = [
     ("report-table-corrupt", "report", "--manifest {manifest_csv} --root {dir} "
      "--out {out}/index.html", ["manifest entry fig4_3", "binary.csv", "not a readable CSV"]),
     ("report-root-file", "report", "--root {afile} --out {out}/index.html", ["--root", "afile"]),
-    ("report-out-read-only", "report", "--out {ro}/index.html", ["--out", "read-only"]),
+    ("report-out-read-only", "report", "--out {ro}/index.html", ["--out", "cannot create files"]),
 ]
+
+
+def _can_create(path):
+    """Whether this user can create a file in the nearest existing folder at or above path."""
+    folder = Path(path)
+    while not folder.exists():
+        folder = folder.parent
+    try:
+        tempfile.TemporaryFile(dir=folder).close()
+    except OSError:
+        return False
+    return True
 
 
 def _argv(bad, arguments, out):
@@ -272,8 +291,8 @@ def _check(bad, out, before, returncode, stderr, words):
 
 
 def _setup(bad, tmp_path, arguments):
-    if "{ro}" in arguments and os.geteuid() == 0:
-        pytest.skip("root can write into a read-only folder")
+    if "{ro}" in arguments and _can_create(bad["ro"]):
+        pytest.skip("no folder here refuses new files to this user")
     out = tmp_path / "out"
     out.mkdir()
     return out, sorted(p.name for p in bad["dir"].rglob("*"))
