@@ -58,6 +58,7 @@ from ..analysis import maps
 from ..analysis.pattern import snapshot_potential
 from ..errors import InputError
 from ..io import as_dataset, provenance, read_dataset, require
+from .h2 import check_kind
 
 METHODS = ("cf1", "cf2")
 DEFAULT_THRESHOLD = {"cf1": 100.0, "cf2": 1e-3}
@@ -89,9 +90,12 @@ def read_snapshot(snapshot, what="snapshot"):
     """The disk snapshot (a Dataset, or the path of one), checked for what cloud_catalogue
     reads (SNAPSHOT_VARIABLES, SNAPSHOT_ATTRS); InputError naming what is missing."""
     if isinstance(snapshot, (str, Path)):
-        return read_dataset(snapshot, SNAPSHOT_KIND, SNAPSHOT_VARIABLES, SNAPSHOT_ATTRS)
+        ds = read_dataset(snapshot, SNAPSHOT_KIND, SNAPSHOT_VARIABLES, SNAPSHOT_ATTRS)
+        check_kind(ds, snapshot)
+        return ds
     ds = as_dataset(snapshot, what)
     require(ds, what, SNAPSHOT_KIND, SNAPSHOT_VARIABLES, SNAPSHOT_ATTRS)
+    check_kind(ds, what)
     return ds
 
 

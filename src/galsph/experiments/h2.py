@@ -27,7 +27,7 @@ from .. import units
 from ..chem import columns as chem_columns
 from ..chem import h2 as chem
 from ..errors import InputError
-from ..io import describe_dataset, provenance
+from ..io import DATASET_KINDS, describe_dataset, provenance
 from ..parallel import set_threads
 
 log = logging.getLogger(__name__)
@@ -62,6 +62,17 @@ def snapshot_series(run_dir):
 
 
 SNAPSHOT_KIND = "a disk snapshot (galsph disk)"
+# the galsph products taken as disk snapshots, as galsph.plots.common.SNAPSHOT_KINDS (a file
+# without an `experiment` attribute is taken on its variables alone)
+SNAPSHOT_KINDS = ("disk", "disk_ics", "synthetic-disk")
+
+
+def check_kind(ds, path):
+    """InputError if dataset `ds` (read from `path`) is another galsph product than a disk
+    snapshot (a shock-tube or Chapter 3 snapshot has much the same variables)."""
+    kind = str(ds.attrs.get("experiment", ""))
+    if kind in DATASET_KINDS and kind not in SNAPSHOT_KINDS:
+        raise InputError(f"{path} is not {SNAPSHOT_KIND} (it is {DATASET_KINDS[kind]})")
 
 
 def _missing(ds):
@@ -85,6 +96,7 @@ def check_series(series):
                 missing = _missing(ds)
                 if missing:
                     raise _not_a_snapshot(path, ds, missing)
+                check_kind(ds, path)
                 rho_units = ds["rho"].attrs.get("units", "Msun pc-3")
                 if rho_units not in DENSITY_TO_G_CM3:
                     raise InputError(f"{path}: rho in {rho_units!r}; expected one of "
