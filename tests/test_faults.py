@@ -198,3 +198,22 @@ def test_second_process_on_the_same_folder_is_refused(ics, straight, tmp_path):
     assert f"is in use by another galsph run (pid {first.pid})" in lines[0]
     assert first.wait(timeout=300) == 0
     assert_same_run(straight, out)
+
+
+def test_ch3_run_refuses_a_folder_in_use_and_keeps_its_checkpoints(tmp_path):
+    """`galsph ch3-run` locks its `.NAME.partial` folder: a second run on the same --out-dir
+    is refused in one line, and the folder (a resumable run's checkpoints) is left as it was."""
+    from galsph.io import run_lock
+
+    partial = tmp_path / ".run.partial"
+    (partial / "checkpoints").mkdir(parents=True)
+    (partial / "checkpoints" / "checkpoint_000000.h5").write_bytes(b"state")
+    with run_lock(partial):
+        result = subprocess.run(
+            [str(GALSPH), "ch3-run", "--scene", "sp-uniform", "--n", "1000", "--out-dir",
+             str(tmp_path / "run")], capture_output=True, text=True, timeout=300)
+    assert result.returncode == 2
+    lines = result.stderr.splitlines()
+    assert len(lines) == 1 and f"is in use by another galsph run (pid {os.getpid()})" in lines[0]
+    assert (partial / "checkpoints" / "checkpoint_000000.h5").read_bytes() == b"state"
+    assert not (tmp_path / "run").exists()

@@ -592,11 +592,12 @@ def _run_ch3_run(args):
 
     from galsph.errors import InputError, SimulationError
     from galsph.experiments.chapter3 import run_scene
-    from galsph.io import write_dataset
+    from galsph.io import remove_stale_temporaries, run_lock, write_dataset
 
     partial = out.with_name(f".{out.name}.partial")
-    made = [d for d in (partial, *partial.parents) if not d.exists()]  # removed on bad input
-    partial.mkdir(parents=True, exist_ok=True)
+    # the folders this call makes, removed on bad input; a .partial folder left by a killed
+    # run (its checkpoints) is kept whatever the input
+    made = [d for d in (partial, *partial.parents) if not d.exists()]
 
     def snapshot(ds):
         path = write_dataset(ds, partial / f"t{ds.attrs['time']:.3f}.nc")
@@ -604,19 +605,20 @@ def _run_ch3_run(args):
                  ds.attrs["wall_time_s"])
 
     try:
-        run_scene(args.scene, args.n, args.seed, snapshot, threads=args.threads,
-                  progress=sys.stderr.isatty() if args.progress is None else args.progress,
-                  alpha=args.alpha, beta=args.beta, times=args.times,
-                  settle_crossings=args.settle_crossings, settle_segments=args.settle_segments,
-                  checkpoint_dir=partial / "checkpoints",
-                  checkpoint_every=args.checkpoint_every)
+        with run_lock(partial):  # a second ch3-run on the same --out-dir is refused
+            remove_stale_temporaries(partial)
+            run_scene(args.scene, args.n, args.seed, snapshot, threads=args.threads,
+                      progress=sys.stderr.isatty() if args.progress is None else args.progress,
+                      alpha=args.alpha, beta=args.beta, times=args.times,
+                      settle_crossings=args.settle_crossings,
+                      settle_segments=args.settle_segments,
+                      checkpoint_dir=partial / "checkpoints",
+                      checkpoint_every=args.checkpoint_every)
     except InputError as err:
-        shutil.rmtree(partial, ignore_errors=True)
-        for folder in made[1:]:
-            try:
-                folder.rmdir()
-            except OSError:
-                break
+        if made:
+            shutil.rmtree(partial, ignore_errors=True)
+            for folder in made[1:]:  # then the empty parents it had to make
+                _rmdir(folder)
         p.error(str(err))
     except SimulationError as err:
         print(f"galsph: simulation failed: {err}", file=sys.stderr)
@@ -627,6 +629,14 @@ def _run_ch3_run(args):
     partial.rename(out)
     log.info("wrote %s", out)
     return 0
+
+
+def _rmdir(folder):
+    """Remove `folder` if it is empty."""
+    try:
+        folder.rmdir()
+    except OSError:
+        pass
 
 
 def _add_dispersion(subparsers):
@@ -808,13 +818,6 @@ def _add_disk(subparsers):
     p.set_defaults(run=_run_disk, parser=p)
 
 
-# what run_disk and setup_disk (galsph.experiments.disk) read from the initial conditions;
-# `potential` is the one they were settled in (galsph ics copies it from galsph settle)
-DISK_ICS_KIND = "disk initial conditions (galsph ics)"
-DISK_ICS_VARIABLES = ("particle", "x", "y", "z", "vx", "vy", "vz", "mass")
-DISK_ICS_ATTRS = ("potential",)
-
-
 def _run_disk(args):
     import yaml
 
@@ -831,16 +834,16 @@ def _run_disk(args):
     _set_threads(p, args.threads)
 
     from galsph.errors import InputError, SimulationError
-    from galsph.experiments.disk import run_disk, snapshot_times
+    from galsph.experiments.disk import ICS_KIND, ICS_VARIABLES, run_disk, snapshot_times
 
     try:
         snapshot_times(args.t_end, args.snapshot_every)
     except InputError:
         p.error(f"--t-end {args.t_end:g}: must be a whole number of --snapshot-every "
                 f"{args.snapshot_every:g} Myr intervals")
-    variables = DISK_ICS_VARIABLES + (("temperature",) if args.two_phase else ())
+    variables = ICS_VARIABLES + (("temperature",) if args.two_phase else ())
     ics = _read_input(p, "--ics", args.ics, lambda f: read_dataset(
-        f, DISK_ICS_KIND, variables, DISK_ICS_ATTRS))
+        f, ICS_KIND, variables, ("potential",)))
     try:
         potential = yaml.safe_load(str(ics.attrs["potential"])) or {}
     except yaml.YAMLError:

@@ -23,7 +23,7 @@ import yaml
 
 from .. import units
 from ..errors import InputError
-from ..io import (Checkpointer, atomic_write, provenance, read_dataset,
+from ..io import (Checkpointer, atomic_write, provenance, read_dataset, require,
                   remove_stale_temporaries, run_lock, snapshot_dataset, write_dataset)
 from ..parallel import set_threads
 from ..potentials import GalacticPotential
@@ -104,12 +104,17 @@ def temperatures(ics, temperature, two_phase):
     return t
 
 
+# what setup_disk reads from initial conditions (galsph ics output); `galsph disk` also needs
+# the `potential` attribute, the one they were settled in (`run_disk` alone falls back to the
+# thesis's potential without it)
+ICS_KIND = "disk initial conditions (galsph ics)"
+ICS_VARIABLES = ("particle", "x", "y", "z", "vx", "vy", "vz", "mass")
+
+
 def setup_disk(ics, temperature=None, two_phase=False, snapshot_every=10.0, potential=None,
                **sph_options):
     """The Simulation of a disk run from an initial-conditions Dataset (galsph ics output)."""
-    for name in ("x", "y", "z", "vx", "vy", "vz", "mass"):
-        if name not in ics:
-            raise InputError(f"initial conditions lack the variable {name!r}")
+    require(ics, "the initial conditions", ICS_KIND, ICS_VARIABLES)
     temp = temperatures(ics, temperature, two_phase)
     steps = math.ceil(snapshot_every / DT_MAX_MYR - 1e-9)
     options = {"scheme": "sph", "alpha": 1.0, "integrator": "leapfrog",
