@@ -76,3 +76,55 @@ def test_command_line_names_the_module_inside_a_checkout_called_galsph(monkeypat
     assert command_line() == "python -m galsph.plots.ch4 fig4_5 --out 'a b.png'"
     monkeypatch.setattr("sys.argv", ["/venv/bin/galsph", "disk", "--t-end", "100"])
     assert command_line() == "galsph disk --t-end 100"
+
+
+def test_run_lock_refuses_another_process_and_nests_in_this_one(tmp_path):
+    import subprocess
+    import sys
+
+    from galsph.io import run_lock
+
+    folder = tmp_path / "run"
+    other = [sys.executable, "-c", "import sys; from galsph.io import run_lock\n"
+             "with run_lock(sys.argv[1]): pass", str(folder)]
+    with run_lock(folder):
+        with run_lock(folder):  # the same process may take it again (run_disk, then run)
+            assert (folder / "lock").read_text() == f"{os.getpid()}\n"
+        result = subprocess.run(other, capture_output=True, text=True)
+        assert result.returncode != 0
+        assert f"is in use by another galsph run (pid {os.getpid()})" in result.stderr
+    assert not (folder / "lock").exists()
+    assert subprocess.run(other).returncode == 0  # free again
+
+
+def test_run_lock_goes_on_where_the_filesystem_cannot_lock(tmp_path, monkeypatch, caplog):
+    import errno
+    import fcntl
+
+    from galsph.io import run_lock
+
+    def no_locks(f, how):
+        raise OSError(errno.ENOLCK, os.strerror(errno.ENOLCK))
+    monkeypatch.setattr(fcntl, "flock", no_locks)
+    with caplog.at_level("WARNING"), run_lock(tmp_path / "run"):
+        assert (tmp_path / "run" / "lock").exists()
+    assert "running without protection against a second process" in caplog.text
+
+
+def test_checkpoint_checksum_and_describe(tmp_path):
+    from galsph.io import describe_dataset, require, write_checkpoint
+
+    path = write_checkpoint(tmp_path / "c.h5", {"x": np.arange(1000.0)}, {"tick": 3})
+    arrays, attrs = read_checkpoint(path)
+    assert np.array_equal(arrays["x"], np.arange(1000.0)) and attrs["tick"] == 3
+    raw = bytearray(path.read_bytes())
+    at = bytes(raw).find(np.arange(1000.0).tobytes()[8:40])
+    raw[at + 3] ^= 1
+    path.write_bytes(bytes(raw))
+    with pytest.raises(InputError, match="do not match their CRC-32"):
+        read_checkpoint(path)
+    ds = xr.Dataset({"h2_fraction": ("particle", np.zeros(3))}, attrs={"experiment": "h2"})
+    assert describe_dataset(ds) == "an H2 post-processing result (galsph h2)"
+    with pytest.raises(InputError, match=r"x.nc is not a disk snapshot: it lacks variable 'x', "
+                       r"attribute 'time' \(it looks like an H2 post-processing result"):
+        require(ds, "x.nc", "a disk snapshot", ("x", "h2_fraction"), ("time",))

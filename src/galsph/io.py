@@ -6,6 +6,7 @@ folder and moved into place with `os.replace`.
 import contextlib
 import datetime
 import errno
+import logging
 import os
 import resource
 import shlex
@@ -270,8 +271,8 @@ def checkpoint_attrs(path):
         raise InputError(f"{path} is not a readable checkpoint ({exc})") from None
 
 
-# locks this process holds: folder -> (open lock file, nesting depth)
-_HELD_LOCKS = {}
+# the folders whose lock this process holds
+_HELD_LOCKS = set()
 
 
 @contextlib.contextmanager
@@ -281,18 +282,14 @@ def run_lock(directory):
     A second process asking for the same folder gets InputError at once, naming the holder's
     pid, instead of interleaving its writes with the first; the same process may nest the lock.
     The lock is `flock` on `directory/lock`, so the kernel drops it when the holder dies
-    (a killed run never leaves a stale lock); the file is removed when the block ends.
+    (a killed run never leaves a stale lock); the file is removed when the block ends.  On a
+    filesystem that cannot lock (some network mounts) the run goes on with a warning.
     """
     import fcntl
 
     directory = Path(directory).absolute()
-    if directory in _HELD_LOCKS:
-        f, depth = _HELD_LOCKS[directory]
-        _HELD_LOCKS[directory] = (f, depth + 1)
-        try:
-            yield
-        finally:
-            _HELD_LOCKS[directory] = (f, _HELD_LOCKS[directory][1] - 1)
+    if directory in _HELD_LOCKS:  # held by this process already (run_disk, then run)
+        yield
         return
     directory.mkdir(parents=True, exist_ok=True)
     path = directory / "lock"
@@ -306,6 +303,11 @@ def run_lock(directory):
             f.close()
             raise InputError(f"{directory} is in use by another galsph run (pid {holder}); "
                              "wait for it to end or stop it") from None
+        except OSError as exc:  # a filesystem without locks (some network mounts)
+            logging.getLogger(__name__).warning(
+                "cannot lock %s (%s): running without protection against a second process",
+                path, exc.strerror)
+            break
         try:  # the holder before us may have removed the file between our open and lock
             if os.stat(path).st_ino == os.fstat(f.fileno()).st_ino:
                 break
@@ -315,11 +317,11 @@ def run_lock(directory):
     f.truncate(0)
     f.write(f"{os.getpid()}\n")
     f.flush()
-    _HELD_LOCKS[directory] = (f, 1)
+    _HELD_LOCKS.add(directory)
     try:
         yield
     finally:
-        del _HELD_LOCKS[directory]
+        _HELD_LOCKS.discard(directory)
         path.unlink(missing_ok=True)
         f.close()
 
