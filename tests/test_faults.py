@@ -217,3 +217,31 @@ def test_ch3_run_refuses_a_folder_in_use_and_keeps_its_checkpoints(tmp_path):
     assert len(lines) == 1 and f"is in use by another galsph run (pid {os.getpid()})" in lines[0]
     assert (partial / "checkpoints" / "checkpoint_000000.h5").read_bytes() == b"state"
     assert not (tmp_path / "run").exists()
+
+
+def test_ch3_run_killed_resumes_identical(tmp_path):
+    """`galsph ch3-run` killed once it has a checkpoint (on 2 threads) and started again (on 1)
+    ends with the snapshots of a run never interrupted."""
+    def ch3(out, threads):
+        return [str(GALSPH), "ch3-run", "--scene", "sp-uniform", "--n", "1000", "--out-dir",
+                str(out), "--threads", str(threads), "--checkpoint-every", "0.01"]
+
+    straight = subprocess.run(ch3(tmp_path / "a", 2), capture_output=True, text=True,
+                              timeout=300)
+    assert straight.returncode == 0, straight.stderr
+    proc = subprocess.Popen(ch3(tmp_path / "b", 2), stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+    partial = tmp_path / ".b.partial"
+    assert kill_when(proc, partial / "checkpoints", "checkpoint_*.h5")
+    for snap in partial.glob("t*.nc"):
+        read_dataset(snap)  # every snapshot under its final name is whole
+    resumed = subprocess.run(ch3(tmp_path / "b", 1), capture_output=True, text=True,
+                             timeout=300)
+    assert resumed.returncode == 0, resumed.stderr
+    assert "resuming from" in resumed.stderr
+    names = sorted(p.name for p in (tmp_path / "a").glob("t*.nc"))
+    assert len(names) == 5 and names == sorted(p.name for p in (tmp_path / "b").glob("t*.nc"))
+    for name in names:
+        xr.testing.assert_equal(read_dataset(tmp_path / "a" / name),
+                                read_dataset(tmp_path / "b" / name))
+    assert not partial.exists()

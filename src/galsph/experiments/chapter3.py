@@ -263,12 +263,13 @@ def run_scene(scene, n, seed, on_snapshot, threads=None, progress=False, alpha=N
             attrs[f"sph_{key}"] = int(value) if isinstance(value, bool) else value
     attrs.update(provenance(config))
     state = {"wall0": time.perf_counter(), "settle_wall": 0.0, "updates0": 0}
-    labels = {}
+    # drawn whether the run starts or resumes: the snapshots carry the clump levels and the
+    # set-up's numbers either way
+    x0, mass, level, info = initial_particles(spec, n, seed)
+    attrs.update(info)
 
     def make():
-        x, mass, level, info = initial_particles(spec, n, seed)
-        attrs.update(info)
-        labels["level"] = level
+        x = x0
         t0 = time.perf_counter()
         h = initial_h(x, box)
         if not spec["pressure_switch"]:
@@ -308,10 +309,8 @@ def run_scene(scene, n, seed, on_snapshot, threads=None, progress=False, alpha=N
                  wall_time_s=time.perf_counter() - state["wall0"],
                  settle_wall_time_s=state["settle_wall"], threads=numba.get_num_threads(),
                  neighbours_mean=stats["mean"])
-        extra = {}
-        if "level" in labels:
-            extra["level"] = (labels["level"], "1",
-                              "nested-clump level (0 large, 1 medium, 2 small; else 0)")
+        extra = {"level": (level, "1",
+                           "nested-clump level (0 large, 1 medium, 2 small; else 0)")}
         on_snapshot(snapshot_dataset(sim, CODE_UNITS, a, extra=extra))
         attrs.update({k: a[k] for k in ("n_particles", "particle_updates", "wall_time_s")})
 
