@@ -245,3 +245,18 @@ def test_ch3_run_killed_resumes_identical(tmp_path):
         xr.testing.assert_equal(read_dataset(tmp_path / "a" / name),
                                 read_dataset(tmp_path / "b" / name))
     assert not partial.exists()
+
+
+def test_shocktube_refuses_a_checkpoint_folder_in_use(tmp_path):
+    from galsph.io import run_lock
+
+    with run_lock(tmp_path / "ck"):
+        result = subprocess.run(
+            [str(GALSPH), "shocktube", "--scheme", "sph", "--lattice", "unaligned", "--eos",
+             "isothermal", "--v0", "1", "--resolution", "4", "--t-end", "0.2", "--out",
+             str(tmp_path / "run.nc"), "--checkpoint-dir", str(tmp_path / "ck")],
+            capture_output=True, text=True, timeout=300)
+    assert result.returncode == 2
+    lines = result.stderr.splitlines()
+    assert len(lines) == 1 and "is in use by another galsph run" in lines[0], result.stderr
+    assert not (tmp_path / "run.nc").exists()
