@@ -182,6 +182,20 @@ DATASET_KINDS = {
 }
 
 
+# the galsph products that may stand for a disk snapshot (a file without an `experiment`
+# attribute is taken on its variables alone)
+DISK_SNAPSHOT_KINDS = ("disk", "disk_ics", "synthetic-disk")
+
+
+def refuse_other_products(ds, path, kinds=DISK_SNAPSHOT_KINDS):
+    """InputError if dataset `ds` (read from `path`) was written by a galsph stage whose
+    product is not one of `kinds`: a shock-tube or Chapter 3 snapshot has much the same
+    variables as a disk snapshot, so its `experiment` attribute tells them apart."""
+    kind = str(ds.attrs.get("experiment", ""))
+    if kind in DATASET_KINDS and kind not in kinds:
+        raise InputError(f"{path} is not {DATASET_KINDS[kinds[0]]} (it is {DATASET_KINDS[kind]})")
+
+
 def describe_dataset(ds):
     """What a dataset looks like, in words: the galsph product that wrote it, or its variables."""
     kind = DATASET_KINDS.get(str(ds.attrs.get("experiment", "")))

@@ -57,8 +57,8 @@ from ..analysis import clumps as finders
 from ..analysis import maps
 from ..analysis.pattern import snapshot_potential
 from ..errors import InputError
-from ..io import as_dataset, provenance, read_dataset, require
-from .h2 import check_kind
+from ..io import (DATASET_KINDS, as_dataset, provenance, read_dataset,
+                  refuse_other_products, require)
 
 METHODS = ("cf1", "cf2")
 DEFAULT_THRESHOLD = {"cf1": 100.0, "cf2": 1e-3}
@@ -71,7 +71,7 @@ TIME_ATOL = 1e-6  # Myr
 # what cloud_catalogue reads: from the H2 dataset, and from the disk snapshot
 H2_KIND = "an H2 post-processing result (galsph h2)"
 H2_VARIABLES = ("h2_fraction", "time", "particle")
-SNAPSHOT_KIND = "a disk snapshot (galsph disk)"
+SNAPSHOT_KIND = DATASET_KINDS["disk"]
 SNAPSHOT_VARIABLES = ("particle", "x", "y", "vx", "vy", "vz", "mass", "h")
 SNAPSHOT_ATTRS = ("time",)
 
@@ -91,11 +91,11 @@ def read_snapshot(snapshot, what="snapshot"):
     reads (SNAPSHOT_VARIABLES, SNAPSHOT_ATTRS); InputError naming what is missing."""
     if isinstance(snapshot, (str, Path)):
         ds = read_dataset(snapshot, SNAPSHOT_KIND, SNAPSHOT_VARIABLES, SNAPSHOT_ATTRS)
-        check_kind(ds, snapshot)
+        refuse_other_products(ds, snapshot)
         return ds
     ds = as_dataset(snapshot, what)
     require(ds, what, SNAPSHOT_KIND, SNAPSHOT_VARIABLES, SNAPSHOT_ATTRS)
-    check_kind(ds, what)
+    refuse_other_products(ds, what)
     return ds
 
 

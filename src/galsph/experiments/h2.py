@@ -27,7 +27,7 @@ from .. import units
 from ..chem import columns as chem_columns
 from ..chem import h2 as chem
 from ..errors import InputError
-from ..io import DATASET_KINDS, describe_dataset, provenance
+from ..io import DATASET_KINDS, describe_dataset, provenance, refuse_other_products
 from ..parallel import set_threads
 
 log = logging.getLogger(__name__)
@@ -61,18 +61,7 @@ def snapshot_series(run_dir):
     return found
 
 
-SNAPSHOT_KIND = "a disk snapshot (galsph disk)"
-# the galsph products taken as disk snapshots, as galsph.plots.common.SNAPSHOT_KINDS (a file
-# without an `experiment` attribute is taken on its variables alone)
-SNAPSHOT_KINDS = ("disk", "disk_ics", "synthetic-disk")
-
-
-def check_kind(ds, path):
-    """InputError if dataset `ds` (read from `path`) is another galsph product than a disk
-    snapshot (a shock-tube or Chapter 3 snapshot has much the same variables)."""
-    kind = str(ds.attrs.get("experiment", ""))
-    if kind in DATASET_KINDS and kind not in SNAPSHOT_KINDS:
-        raise InputError(f"{path} is not {SNAPSHOT_KIND} (it is {DATASET_KINDS[kind]})")
+SNAPSHOT_KIND = DATASET_KINDS["disk"]
 
 
 def _missing(ds):
@@ -96,7 +85,7 @@ def check_series(series):
                 missing = _missing(ds)
                 if missing:
                     raise _not_a_snapshot(path, ds, missing)
-                check_kind(ds, path)
+                refuse_other_products(ds, path)
                 rho_units = ds["rho"].attrs.get("units", "Msun pc-3")
                 if rho_units not in DENSITY_TO_G_CM3:
                     raise InputError(f"{path}: rho in {rho_units!r}; expected one of "

@@ -8,7 +8,8 @@ from pathlib import Path
 from .. import __version__
 from ..errors import InputError
 from ..io import (DATASET_KINDS, atomic_write, command_line,  # noqa: F401 (re-exported)
-                  describe_dataset, git_commit, read_csv, read_dataset, require, write_csv)
+                  describe_dataset, git_commit, read_csv, read_dataset,
+                  refuse_other_products, require, write_csv)
 
 
 def pyplot():
@@ -85,20 +86,12 @@ def read_input(flag, path, kind=None, variables=(), attrs=(), expected=None):
     return ds
 
 
-# the products a figure may take as a disk snapshot (a file without an `experiment` attribute
-# is taken on its variables alone)
-SNAPSHOT_KINDS = ("disk", "disk_ics", "synthetic-disk")
-
-
 def check_snapshot(ds, path, variables=(), attrs=()):
     """InputError unless dataset `ds` (read from `path`) is a disk snapshot with `variables`
     and `attrs`: another galsph product (a Chapter 3 or shock-tube snapshot has the same
     variables) is refused by its `experiment` attribute."""
-    expected = DATASET_KINDS["disk"]
-    require(ds, path, expected, variables, attrs)
-    kind = str(ds.attrs.get("experiment", ""))
-    if kind in DATASET_KINDS and kind not in SNAPSHOT_KINDS:
-        raise InputError(f"{path} is not {expected} (it is {DATASET_KINDS[kind]})")
+    require(ds, path, DATASET_KINDS["disk"], variables, attrs)
+    refuse_other_products(ds, path)
     return ds
 
 
