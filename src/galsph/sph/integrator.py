@@ -576,7 +576,8 @@ class Simulation:
         """Add to `ext_impulse` what the external field gave, per unit mass, to the particles
         whose step ends at `tick`: momentum and torque_z times the step, the rate taken as the
         mean of the step's two ends for leapfrog (exact for L_z: a kick-drift-kick step changes
-        x × v by dt (x0 × a0 + x1 × a1) / 2) and at its midpoint for RK2 (second order)."""
+        x × v by dt (x0 × a0 + x1 × a1) / 2, when it drifts at the half-kicked velocity, i.e.
+        without XSPH and not woken) and at its midpoint for RK2 (second order)."""
         rate = np.column_stack((ax, ay, az, xa[:, 0] * ay - xa[:, 1] * ax))
         rate[self.fixed[idx]] = 0.0
         dt = (tick - self.tb[idx]) * self.tick_dt  # the step that ends now (0 at the start)
