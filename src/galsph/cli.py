@@ -548,7 +548,10 @@ def _add_ch3_run(subparsers):
         "--out-dir. The folder appears only when the run is complete; a killed run resumes from "
         "the checkpoints kept beside it in .<name>.partial/.",
     )
-    p.add_argument("--scene", required=True, metavar="SCENE", help="one of: " + ", ".join(_scenes()))
+    # the scene names are not listed here: that would import the engine to build the parser
+    p.add_argument("--scene", required=True, metavar="SCENE",
+                   help="a row of Table 3.1 (e.g. sp-uniform, st-m10-clumps0.1, sp-fractal2.2) "
+                   "or an oblique shock (sp-oblique45-clumps0.1); an unknown name lists them all")
     p.add_argument("--n", type=int, required=True, metavar="N", help="about how many particles")
     p.add_argument("--seed", type=int, default=1, help="random seed of the distribution (1)")
     p.add_argument("--out-dir", required=True, metavar="DIR", help="run folder to create")
