@@ -91,6 +91,28 @@ def read_csv(path, **options):
     return pd.read_csv(path, comment="#", **options)
 
 
+def read_table(flag, path, columns=(), **options):
+    """The CSV table at `path` (option `flag`) as a DataFrame; InputError naming the flag and
+    the file if it is missing, unreadable, empty or lacks one of `columns`."""
+    import pandas as pd
+
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(f"{flag}: no such file: {path}")
+    try:
+        frame = read_csv(path, **options)
+    except (OSError, UnicodeDecodeError, pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
+        reason = " ".join(str(exc).split())
+        raise InputError(f"{flag}: {path} is not a readable CSV table ({reason})") from None
+    missing = [c for c in columns if c not in frame.columns]
+    if missing:
+        have = ", ".join(map(str, frame.columns[:8])) or "none"
+        raise InputError(f"{flag}: {path} lacks the column{'s' if len(missing) > 1 else ''} "
+                         f"{', '.join(missing)} (it has {have})")
+    return frame
+
+
+
 def _plain(value):
     """Config values as plain Python types for YAML."""
     if isinstance(value, dict):

@@ -24,7 +24,7 @@ import yaml
 
 from . import __version__
 from .errors import InputError
-from .io import atomic_write, git_commit
+from .io import atomic_write, git_commit, read_table
 
 MAX_ROWS = 40  # rows of a numbers table shown on the page (the CSV holds them all)
 TEX = {r"\alpha": "α", r"\beta": "β", r"\sigma": "σ", r"\Sigma": "Σ", r"\odot": "☉",
@@ -109,8 +109,6 @@ def csv_provenance(path):
 def table_html(path, max_rows=MAX_ROWS, what="table"):
     """A CSV as an HTML table (its first `max_rows` rows, and how many more the file holds);
     InputError (naming `what`, the manifest entry) if the file is not a readable CSV table."""
-    from .plots.common import read_table
-
     frame = read_table(what, path)
     more = len(frame) - max_rows
     body = "<div class='wide'>" + frame.head(max_rows).to_html(

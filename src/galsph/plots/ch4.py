@@ -43,9 +43,9 @@ import pandas as pd
 from .. import units
 from ..errors import InputError
 from ..parallel import set_threads
-from .common import check_snapshot, checked_numbers, input_errors, read_table
 from ..potentials import GalacticPotential
-from .common import pyplot as _plt, save_png as _save, write_csv as _write_csv
+from .common import (check_snapshot, checked_numbers, input_errors, pyplot as _plt, read_table,
+                     save_png as _save, write_csv as _write_csv)
 
 SPIRAL_FACTOR = 10.0  # Fig 4.1: "the spiral potential has been multiplied by a factor of 10"
 FIG4_2_SHOWN = 100_000  # Fig 4.2: "100,000 particles are shown here"

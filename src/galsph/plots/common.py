@@ -9,7 +9,7 @@ from .. import __version__
 from ..errors import InputError
 from ..io import (DATASET_KINDS, atomic_write, command_line,  # noqa: F401 (re-exported)
                   describe_dataset, git_commit, read_csv, read_dataset,
-                  refuse_other_products, require, write_csv)
+                  read_table, refuse_other_products, require, write_csv)
 
 
 def pyplot():
@@ -102,24 +102,3 @@ def read_snapshot(flag, path, variables=(), attrs=()):
         return check_snapshot(read_dataset(path), path, variables, attrs)
     except InputError as err:
         raise InputError(f"{flag}: {err}") from None
-
-
-def read_table(flag, path, columns=(), **options):
-    """The CSV table at `path` (option `flag`) as a DataFrame; InputError naming the flag and
-    the file if it is missing, unreadable, empty or lacks one of `columns`."""
-    import pandas as pd
-
-    path = Path(path)
-    if not path.is_file():
-        raise InputError(f"{flag}: no such file: {path}")
-    try:
-        frame = read_csv(path, **options)
-    except (OSError, UnicodeDecodeError, pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
-        raise InputError(f"{flag}: {path} is not a readable CSV table ({_one_line(exc)})"
-                         ) from None
-    missing = [c for c in columns if c not in frame.columns]
-    if missing:
-        have = ", ".join(map(str, frame.columns[:8])) or "none"
-        raise InputError(f"{flag}: {path} lacks the column{'s' if len(missing) > 1 else ''} "
-                         f"{', '.join(missing)} (it has {have})")
-    return frame
