@@ -3,7 +3,8 @@ started here, runs one shock-tube sweep point through the profile and the
 snakemake-executor-plugin-slurm; the result equals the stage function called directly.
 
 Skipped, with the reason, only where SLURM cannot run: its daemons are not installed (`.ci/run`
-installs them with apt-get where it can) or this is not root (slurmd needs root)."""
+installs them with apt-get where it can), this is not root (slurmd needs root) or the plugin is
+not installed (the `test` and `cluster` extras install it)."""
 import os
 import shutil
 import socket
@@ -34,7 +35,8 @@ def _missing():
     try:
         import snakemake_executor_plugin_slurm  # noqa: F401
     except ImportError:
-        return "snakemake-executor-plugin-slurm not installed"
+        return ("snakemake-executor-plugin-slurm not installed "
+                "(pip install -e '.[cluster]'; the test extra has it too)")
     return None
 
 
