@@ -6,11 +6,12 @@ import numpy as np
 import pandas as pd
 import pytest
 import xarray as xr
+import yaml
 
 from galsph import __version__
 from galsph.errors import InputError
-from galsph.io import (Checkpointer, read_checkpoint, read_csv, read_dataset, write_csv,
-                       write_dataset)
+from galsph.io import (Checkpointer, provenance, read_checkpoint, read_csv, read_dataset,
+                       write_csv, write_dataset)
 
 
 def test_dataset_round_trip(tmp_path):
@@ -35,9 +36,22 @@ def test_csv_opens_with_its_provenance_and_reads_back(tmp_path):
     write_csv(frame, tmp_path / "t.csv")
     lines = (tmp_path / "t.csv").read_text().splitlines()
     assert lines[0].startswith(f"# galsph {__version__} commit ") and " created " in lines[0]
+    assert f" with numpy {np.__version__} numba " in lines[0] and " snakemake " in lines[0]
     assert lines[1].startswith("# made by: ")
     assert lines[2] == "run,value"
     pd.testing.assert_frame_equal(read_csv(tmp_path / "t.csv"), frame)
+
+
+def test_provenance_names_the_config_and_the_software_versions():
+    import importlib.metadata
+
+    import numba
+
+    p = provenance({"disk": {"n": 10}})
+    assert yaml.safe_load(p["config"]) == {"disk": {"n": 10}}
+    assert p["galsph_version"] == __version__ and p["git_commit"]
+    assert p["numpy_version"] == np.__version__ and p["numba_version"] == numba.__version__
+    assert p["snakemake_version"] == importlib.metadata.version("snakemake")  # a dependency
 
 
 def test_failed_write_leaves_nothing(tmp_path):

@@ -6,6 +6,8 @@ folder and moved into place with `os.replace`.
 import contextlib
 import datetime
 import errno
+import functools
+import importlib.metadata
 import logging
 import os
 import resource
@@ -45,10 +47,33 @@ def git_commit():
     return out.stdout.strip() + ("-dirty" if dirty else "")
 
 
+SOFTWARE = ("numpy", "numba", "snakemake")
+
+
+@functools.cache
+def software_versions():
+    """{"numpy_version": ..., "numba_version": ..., "snakemake_version": ...}: the installed
+    versions of the packages whose behaviour an output depends on, read from the packages'
+    metadata (no import: importing snakemake takes a second); "not installed" where absent."""
+    versions = {}
+    for name in SOFTWARE:
+        try:
+            versions[f"{name}_version"] = importlib.metadata.version(name)
+        except importlib.metadata.PackageNotFoundError:
+            versions[f"{name}_version"] = "not installed"
+    return versions
+
+
+def software_text():
+    """The versions of software_versions as one phrase: `numpy 2.4.6 numba 0.68.1 ...`."""
+    return " ".join(f"{name} {software_versions()[f'{name}_version']}" for name in SOFTWARE)
+
+
 def provenance(config):
-    """Attributes every output carries: the configuration that made it, version and commit."""
+    """Attributes every output carries: the configuration that made it, the galsph version and
+    commit, the numpy, numba and snakemake versions and when it was made."""
     return {"config": yaml.safe_dump(_plain(config), sort_keys=True),
-            "galsph_version": __version__, "git_commit": git_commit(),
+            "galsph_version": __version__, "git_commit": git_commit(), **software_versions(),
             "created": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")}
 
 
@@ -68,10 +93,11 @@ def command_line():
 
 
 def csv_header():
-    """The comment lines that open every CSV galsph writes: version, commit, time and the
-    command (with every option) that made it."""
+    """The comment lines that open every CSV galsph writes: version, commit, time, the numpy,
+    numba and snakemake versions and the command (with every option) that made it."""
     p = provenance({})
-    return (f"# galsph {p['galsph_version']} commit {p['git_commit']} created {p['created']}\n"
+    return (f"# galsph {p['galsph_version']} commit {p['git_commit']} created {p['created']} "
+            f"with {software_text()}\n"
             f"# made by: {command_line()}\n")
 
 
@@ -166,8 +192,37 @@ def remove_stale_temporaries(folder):
         tmp.unlink(missing_ok=True)
 
 
+CF_CONVENTIONS = "CF-1.10"
+
+
+def cf_dataset(ds):
+    """`ds` (a shallow copy) with the CF metadata every galsph netCDF carries: the global
+    `Conventions` attribute, and a `time` coordinate with `standard_name` time, `axis` T and
+    `units`.  A dataset with a `time` variable keeps it (metadata added where missing); a
+    snapshot, whose time is its `time` attribute (in `time_units`), gains a scalar `time`
+    coordinate of the same value, which read_dataset drops again, so that galsph reads back
+    the dataset it wrote.  No variable's values or name change."""
+    ds = ds.copy(deep=False)
+    ds.attrs = {"Conventions": CF_CONVENTIONS, **{k: v for k, v in ds.attrs.items()
+                                                  if k != "Conventions"}}
+    if "time" not in ds.variables and "time" in ds.attrs:
+        ds = ds.assign_coords(time=((), float(ds.attrs["time"]),
+                                    {"units": str(ds.attrs.get("time_units", "1")),
+                                     "long_name": "simulation time"}))
+    if "time" in ds.variables:
+        t = ds["time"].attrs
+        t.setdefault("standard_name", "time")
+        t.setdefault("axis", "T")
+        t.setdefault("long_name", "time")
+        if "units" not in t and "units" not in ds["time"].encoding:
+            t["units"] = str(ds.attrs.get("time_units", "1"))
+    return ds
+
+
 def write_dataset(ds, path):
-    """Write an xarray Dataset to netCDF4 (compressed) atomically."""
+    """Write an xarray Dataset to netCDF4 (compressed) atomically, with the CF metadata of
+    cf_dataset."""
+    ds = cf_dataset(ds)
     encoding = {name: dict(NETCDF_ENCODING) for name in ds.data_vars}
     with atomic_write(path) as tmp:
         ds.to_netcdf(tmp, engine="netcdf4", encoding=encoding)
@@ -185,6 +240,8 @@ def read_dataset(path, expected=None, variables=(), attrs=()):
             ds = ds.load()
     except Exception as exc:  # netCDF4 raises OSError, ValueError, RuntimeError...
         raise InputError(f"{path} is not a readable netCDF dataset ({exc})") from None
+    if "time" in ds.coords and ds["time"].ndim == 0 and "time" in ds.attrs:
+        ds = ds.drop_vars("time")  # the CF copy of the `time` attribute (cf_dataset)
     if expected is not None:
         require(ds, path, expected, variables, attrs)
     return ds

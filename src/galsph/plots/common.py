@@ -9,7 +9,8 @@ from .. import __version__
 from ..errors import InputError
 from ..io import (DATASET_KINDS, atomic_write, command_line,  # noqa: F401 (re-exported)
                   describe_dataset, git_commit, read_csv, read_dataset,
-                  read_table, refuse_other_products, require, write_csv)
+                  read_table, refuse_other_products, require, software_text,
+                  write_csv)
 
 
 def pyplot():
@@ -28,7 +29,7 @@ def save_png(fig, path, title, description, dpi=130):
     with atomic_write(path) as tmp:
         fig.savefig(tmp, format="png", dpi=dpi,
                     metadata={"Title": title, "Description": description, "Software": "galsph",
-                              "Source": f"galsph {__version__} {git_commit()}",
+                              "Source": f"galsph {__version__} {git_commit()} with {software_text()}",
                               "Comment": f"made by: {command_line()}"})
     pyplot().close(fig)
 
