@@ -72,10 +72,7 @@ def fig4_1_data(potential=None, half_width=10.0, spacing=0.1, t=0.0):
 
 def plot_fig4_1(out, potential=None, spacing=0.1):
     """Fig 4.1 as a PNG at `out`, with its grid as CSV beside it; returns the grid."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = _plt()
 
     data = fig4_1_data(potential, spacing=spacing)
     n = int(round(np.sqrt(len(data))))
@@ -110,10 +107,7 @@ def fig4_2_data(settled, shown=FIG4_2_SHOWN):
 
 def plot_fig4_2(settled, out, shown=FIG4_2_SHOWN):
     """Fig 4.2 (settled test particles) as a PNG at `out`, with the plotted points as CSV."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = _plt()
 
     data = fig4_2_data(settled, shown)
     n_total = settled.sizes["particle"]

@@ -13,23 +13,30 @@ from ..io import (DATASET_KINDS, atomic_write, command_line,  # noqa: F401 (re-e
                   write_csv)
 
 
+STYLE = Path(__file__).resolve().parent.parent / "galsph.mplstyle"
+
+
 def pyplot():
-    """matplotlib.pyplot on the Agg backend (no display needed)."""
+    """matplotlib.pyplot on the Agg backend (no display needed), in galsph's house style
+    (src/galsph/galsph.mplstyle). Every figure is made after a call of this function."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    plt.style.use(STYLE)
     return plt
 
 
-def save_png(fig, path, title, description, dpi=130):
-    """Write `fig` to `path` atomically, with its title, caption, the galsph version and commit
-    and the command (every option) that made it in the PNG metadata, and close it."""
+def save_png(fig, path, title, description, dpi=None):
+    """Write `fig` to `path` atomically (at the style's 130 dpi unless `dpi` is given), with its
+    title, caption, the galsph version and commit, the numpy, numba and snakemake versions and
+    the command (every option) that made it in the PNG metadata, and close it."""
     with atomic_write(path) as tmp:
         fig.savefig(tmp, format="png", dpi=dpi,
                     metadata={"Title": title, "Description": description, "Software": "galsph",
-                              "Source": f"galsph {__version__} {git_commit()} with {software_text()}",
+                              "Source": f"galsph {__version__} {git_commit()} "
+                                        f"with {software_text()}",
                               "Comment": f"made by: {command_line()}"})
     pyplot().close(fig)
 
