@@ -16,8 +16,6 @@ from galsph.io import read_dataset
 
 REPO = Path(__file__).resolve().parents[1]
 SNAKEMAKE = Path(sys.executable).parent / "snakemake"
-# Every rule runs the pip-installed galsph, which a conda env or container would duplicate.
-ALLOWED_LINTS = {"Specify a conda environment or container for each rule."}
 VOLATILE = {"created", "wall_time_s", "cpu_time_s"}  # attributes that differ between two runs
 
 
@@ -51,9 +49,8 @@ def test_dry_run_builds_every_run(tmp_path, name):
 def test_lint(tmp_path):
     result = snakemake("--lint", "--configfile", str(REPO / "config" / "config.yaml"),
                        workdir=tmp_path, timeout=120)
-    lints = set(re.findall(r"^\s+\* (.+?):$", result.stderr, re.M))
-    assert lints <= ALLOWED_LINTS, result.stderr
-    assert result.returncode == (1 if lints else 0), result.stderr
+    assert not re.findall(r"^\s+\* (.+?):$", result.stderr, re.M), result.stderr
+    assert result.returncode == 0, result.stderr
 
 
 def run_of(attrs):
@@ -86,7 +83,8 @@ def test_smoke_run_matches_direct_call(smoke_workflow):
 
 
 def test_every_rule_declares_threads_resources_log_and_benchmark():
-    """Every rule that runs a command (all but `all` and the manifest's named targets)."""
+    """Every rule that runs a command (all but `all` and the manifest's named targets), and
+    its conda environment, workflow/envs/galsph.yaml."""
     missing = []
     for path in sorted((REPO / "workflow" / "rules").glob("*.smk")):
         text = path.read_text()
@@ -96,6 +94,31 @@ def test_every_rule_declares_threads_resources_log_and_benchmark():
             if "shell:" not in body:
                 continue
             lacks = [d for d in ("threads:", "resources:", "log:", "benchmark:") if d not in body]
+            if not re.search(r'^\s*conda:\s*\n\s*"\.\./envs/galsph\.yaml"$', body, re.M):
+                lacks.append('conda: "../envs/galsph.yaml"')
             if lacks:
                 missing.append(f"{path.name}: rule {m.group(1)} lacks {', '.join(lacks)}")
     assert not missing, "\n".join(missing)
+
+
+def test_the_conda_environment_has_the_dependencies_and_their_lower_bounds():
+    """workflow/envs/galsph.yaml: every dependency of pyproject.toml that it lists from
+    conda-forge has pyproject's lower bound, all but snakemake are there (pip installs it, with
+    galsph, from the checkout: `-e ../..`, the repository root seen from .snakemake/conda/)."""
+    import tomllib
+
+    env = yaml.safe_load((REPO / "workflow" / "envs" / "galsph.yaml").read_text())
+    assert env["channels"][0] == "conda-forge"
+    conda = {re.split(r"[<>=]", d)[0].lower(): d for d in env["dependencies"]
+             if isinstance(d, str)}
+    assert conda["python"] == "python>=3.11"
+    pip = next(d["pip"] for d in env["dependencies"] if isinstance(d, dict))
+    assert pip == ["-e ../.."]
+    deps = tomllib.loads((REPO / "pyproject.toml").read_text())["project"]["dependencies"]
+    renamed = {"matplotlib": "matplotlib-base"}
+    for dep in deps:
+        name, bound = re.match(r"([A-Za-z0-9_-]+)(.*)", dep).groups()
+        if name == "snakemake":
+            continue
+        name = renamed.get(name, name).lower()
+        assert conda.get(name) == f"{name}{bound}", (dep, conda.get(name))

@@ -32,6 +32,8 @@ rule ch3_run:
     resources:
         mem_mb=CH3["mem_mb"],
         runtime=CH3["runtime"],
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "galsph ch3-run --scene {wildcards.scene} --n {wildcards.n} --seed {wildcards.seed}"
         " --settle-crossings {params.crossings} --settle-segments {params.segments}"
@@ -55,6 +57,8 @@ rule ch3_dispersion:
     resources:
         mem_mb=CH3["mem_mb"],
         runtime=30,
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "galsph dispersion --run-dir {input} --out {output} --size-min {params.d[size_min]}"
         " --size-max {params.d[size_max]} --n-sizes {params.d[n_sizes]}"
@@ -81,6 +85,8 @@ rule ch3_mass_loading:
     resources:
         mem_mb=CH3["mem_mb"],
         runtime=60,
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "galsph mass-loading --distribution {wildcards.distribution} --n {params.n}"
         " --seeds {params.ml[n_seeds]} --cell {params.ml[cell]}"
@@ -109,6 +115,8 @@ rule ch3_product:
     resources:
         mem_mb=CH3["mem_mb"],
         runtime=30,
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "python -m galsph.plots.ch3 {wildcards.product} --runs {input.runs}"
         " --dispersion {input.disp} --mass-loading {input.ml}"
@@ -133,6 +141,8 @@ rule ch3_table3_1:
     resources:
         mem_mb=CH3["mem_mb"],
         runtime=30,
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "python -m galsph.plots.ch3 table3_1 --runs {input.runs} --dispersion {input.disp}"
         " --fit-min-h {params.fit[fit_min_h]} --fit-max {params.fit[fit_max]}"
@@ -152,6 +162,8 @@ rule ch3_cost:
     resources:
         mem_mb=1000,
         runtime=10,
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "python -m galsph.plots.ch3 ch3_cost --runs {input.runs} --out {output} > {log} 2>&1"
 
@@ -169,6 +181,8 @@ rule ch3_fractals:
     resources:
         mem_mb=CH3["mem_mb"],
         runtime=30,
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "python -m galsph.plots.ch3 ch3_fractals --n-seeds {params.seeds} --out {output}"
         " > {log} 2>&1"
@@ -190,6 +204,8 @@ rule ch3_mass_loading_table:
     resources:
         mem_mb=1000,
         runtime=10,
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "python -m galsph.plots.ch3 ch3_mass_loading --mass-loading {input.ml}"
         " --dispersion {input.disp} --fit-min-h {params.fit[fit_min_h]}"

@@ -42,6 +42,8 @@ rule clumps:
     resources:
         mem_mb=CLUMPS["mem_mb"],
         runtime=CLUMPS["runtime"],
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "galsph clumps --h2 {input.h2} --snapshot {input.snapshot} --time {wildcards.time}"
         " --method {wildcards.method} --cell-pc {params.cell_pc} --threshold {params.threshold}"
@@ -72,6 +74,8 @@ rule clumps_lv:
     resources:
         mem_mb=CLUMPS["mem_mb"],
         runtime=CLUMPS["runtime"],
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "galsph clumps --h2 {input.h2} --snapshot {input.snapshot} --time {wildcards.time}"
         " --method cf1 --cell-pc {params.cell_pc} --threshold {params.threshold}"
@@ -108,6 +112,8 @@ if "fig6_7" in _MADE:
         resources:
             mem_mb=4000,
             runtime=10,
+        conda:
+            "../envs/galsph.yaml"
         shell:
             f"{_CLOUDS} fig6_7 --catalogue {{input.catalogue}} --snapshot {{input.snapshot}}"
             " --h2 {input.h2} --extent {params.section} --min-particles {params.min_particles}"
@@ -133,6 +139,8 @@ if "fig6_8" in _MADE:
         resources:
             mem_mb=4000,
             runtime=10,
+        conda:
+            "../envs/galsph.yaml"
         shell:
             f"{_CLOUDS} fig6_8 --catalogue {{input.catalogue}} --snapshot {{input.snapshot}}"
             " --h2 {input.h2} --extent {params.section} --min-particles {params.min_particles}"
@@ -157,6 +165,8 @@ if "fig6_9" in _MADE:
         resources:
             mem_mb=2000,
             runtime=10,
+        conda:
+            "../envs/galsph.yaml"
         shell:
             f"{_CLOUDS} fig6_9 --two-phase {{input.two_phase}} --single {{input.single}}"
             " --extent {params.quarter} --min-particles {params.min_particles}"
@@ -180,6 +190,8 @@ if "fig6_11" in _MADE:
         resources:
             mem_mb=4000,
             runtime=10,
+        conda:
+            "../envs/galsph.yaml"
         shell:
             f"{_CLOUDS} fig6_11 --catalogue {{input.catalogue}} --snapshot {{input.snapshot}}"
             " --min-particles {params.min_particles} --out {output.png} > {log} 2>&1"
@@ -201,6 +213,8 @@ if "fig6_10" in _MADE:
         resources:
             mem_mb=2000,
             runtime=10,
+        conda:
+            "../envs/galsph.yaml"
         shell:
             f"{_SPECTRA} fig6_10 --catalogues {{input}} --min-particles {{params.min_particles}}"
             " --out {output.png} > {log} 2>&1"
@@ -222,6 +236,8 @@ if "fig6_12" in _MADE:
         resources:
             mem_mb=2000,
             runtime=10,
+        conda:
+            "../envs/galsph.yaml"
         shell:
             f"{_SPECTRA} fig6_12 --catalogues {{input}} --min-particles {{params.min_particles}}"
             " --out {output.png} > {log} 2>&1"
@@ -243,6 +259,8 @@ if CLUMP_CATALOGUES:
         resources:
             mem_mb=2000,
             runtime=10,
+        conda:
+            "../envs/galsph.yaml"
         shell:
             f"{_SPECTRA} slopes --catalogues {{input}} --min-particles {{params.min_particles}}"
             " --out {output} > {log} 2>&1"
@@ -271,6 +289,8 @@ if CLUMP_CATALOGUES:
         resources:
             mem_mb=4000,
             runtime=10,
+        conda:
+            "../envs/galsph.yaml"
         shell:
             f"{_CLOUDS} clumps_summary --catalogues {{input.catalogues}}"
             " --spectra {input.spectra} {params.lv} {params.runs} {params.times}"
@@ -298,6 +318,8 @@ for _fig, _run in clump_lv_figures():
         resources:
             mem_mb=4000,
             runtime=10,
+        conda:
+            "../envs/galsph.yaml"
         shell:
             f"{_LV} {{params.figure}} --catalogue {{input.catalogue}}"
             " --snapshot {input.snapshot} --out {output.png} > {log} 2>&1"
@@ -319,6 +341,8 @@ if CLUMP_RESOLUTION:
         resources:
             mem_mb=2000,
             runtime=10,
+        conda:
+            "../envs/galsph.yaml"
         shell:
             f"{_CLOUDS} clumps_resolution --catalogues {{input}}"
             " --min-particles {params.min_particles} --out {output} > {log} 2>&1"

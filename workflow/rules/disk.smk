@@ -30,6 +30,8 @@ for _name, _run in DISK_RUNS.items():
         resources:
             mem_mb=DISK["mem_mb"],
             runtime=DISK["runtime"],
+        conda:
+            "../envs/galsph.yaml"
         shell:
             "galsph disk --ics {input} {params.options} --out-dir {params.out_dir}"
             " --threads {threads} --no-progress > {log.stdout} 2>&1"

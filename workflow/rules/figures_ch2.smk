@@ -31,6 +31,8 @@ rule chapter2_table:
     resources:
         mem_mb=CH2["mem_mb"],
         runtime=CH2["runtime"],
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "galsph chapter2 {params.command} --histories {input.histories}"
         " --out {output.table} > {log} 2>&1"
@@ -53,6 +55,8 @@ rule chapter2_calibration:
     resources:
         mem_mb=CH2["mem_mb"],
         runtime=CH2["runtime"],
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "galsph chapter2 {params.command} --histories {input.histories}"
         " --out {output} > {log} 2>&1"
@@ -78,6 +82,8 @@ rule chapter2_figure:
     resources:
         mem_mb=CH2["mem_mb"],
         runtime=CH2["runtime"],
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "galsph chapter2 {params.command} --snapshots {input.snapshots}"
         " --histories {input.histories} --out {output.figure} > {log} 2>&1"

@@ -44,6 +44,8 @@ for _product, (_module, _spec, _extra, _options) in CH4_MADE.items():
         resources:
             mem_mb=CH4["mem_mb"],
             runtime=CH4["runtime"],
+        conda:
+            "../envs/galsph.yaml"
         shell:
             "python -m galsph.plots.{params.module} {params.product} --snapshots {input}"
             " {params.options} --threads {threads} --out {output.png} > {log} 2>&1"
@@ -65,6 +67,8 @@ rule ch4_fig4_10:
     resources:
         mem_mb=CH4["mem_mb"],
         runtime=CH4["runtime"],
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "python -m galsph.plots.ch4 fig4_10 --settled {input} --t-end {params.t_end}"
         " --out {output.png} > {log} 2>&1"
@@ -89,6 +93,8 @@ rule ch4_disk_summary:
     resources:
         mem_mb=CH4["mem_mb"],
         runtime=CH4["runtime"],
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "python -m galsph.plots.ch4 disk_summary"
         " --ring-snapshots {input.ring} --spur-snapshots {input.spur}"
@@ -110,6 +116,8 @@ rule ch6_two_phase:
     resources:
         mem_mb=CH4["mem_mb"],
         runtime=CH4["runtime"],
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "python -m galsph.plots.ch6 ch6_two_phase --two-phase {input.two_phase}"
         " --single-phase {input.single} --out {output} > {log} 2>&1"
@@ -132,6 +140,8 @@ rule ch4_thesis_comparison:
     resources:
         mem_mb=1000,
         runtime=10,
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "python -m galsph.plots.ch4 ch4_comparison --summary {input.summary}"
         " --roles {params.roles} {params.optional} --out {output} > {log} 2>&1"
@@ -155,6 +165,8 @@ rule ch4_convergence:
     resources:
         mem_mb=CH4["mem_mb"],
         runtime=CH4["runtime"],
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "python -m galsph.plots.ch4 ch4_convergence --snapshots {input}"
         " --benchmarks-dir {params.benchmarks} --run-threads {params.disk_threads}"
@@ -175,5 +187,7 @@ rule ch4_disk_rings:
     resources:
         mem_mb=CH4["mem_mb"],
         runtime=CH4["runtime"],
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "python -m galsph.plots.disk_rings --snapshots {input} --out {output.png} > {log} 2>&1"

@@ -33,6 +33,8 @@ rule h2:
     resources:
         mem_mb=H2["mem_mb"],
         runtime=H2["runtime"],
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "galsph h2 --run-dir {params.run_dir} --disk-mass-factor {wildcards.F}"
         " --photodissociation-factor {wildcards.G} {params.options} --threads {threads}"
@@ -57,6 +59,8 @@ rule h2_variant:
     resources:
         mem_mb=H2["mem_mb"],
         runtime=H2["runtime"],
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "galsph h2 --run-dir {params.run_dir} {params.options} --threads {threads}"
         " --no-progress --out {output} > {log} 2>&1"
@@ -78,6 +82,8 @@ rule h2_parcel:
     resources:
         mem_mb=1000,
         runtime=10,
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "galsph h2-parcel --n-p {wildcards.n_p} --temperature {wildcards.temperature}"
         " --column {wildcards.column} {params.options} {params.dust} --out {output} > {log} 2>&1"
@@ -107,6 +113,8 @@ if H2["enabled"]:
         resources:
             mem_mb=2000,
             runtime=10,
+        conda:
+            "../envs/galsph.yaml"
         shell:
             f"{_CH5} fig5_1 --parcels {{input}} --out {{output.png}} > {{log}} 2>&1"
 
@@ -125,6 +133,8 @@ if H2["enabled"]:
         resources:
             mem_mb=4000,
             runtime=10,
+        conda:
+            "../envs/galsph.yaml"
         shell:
             f"{_CH5} fig5_2 --h2 {{input.h2}} --snapshots {{input.snapshot}} --out {{output.png}}"
             " > {log} 2>&1"
@@ -147,6 +157,8 @@ if H2["enabled"]:
         resources:
             mem_mb=4000,
             runtime=10,
+        conda:
+            "../envs/galsph.yaml"
         shell:
             f"{_CH5} fig5_3 --h2 {{input.h2}} --snapshots {{input.snapshot}} {{params.point}}"
             " --out {output.png} > {log} 2>&1"
@@ -167,6 +179,8 @@ if H2["enabled"]:
         resources:
             mem_mb=4000,
             runtime=10,
+        conda:
+            "../envs/galsph.yaml"
         shell:
             f"{_CH5} fig5_4 --runs {{params.runs}} --out {{output.png}} > {{log}} 2>&1"
 
@@ -187,6 +201,8 @@ if H2["enabled"]:
         resources:
             mem_mb=4000,
             runtime=20,
+        conda:
+            "../envs/galsph.yaml"
         shell:
             f"{_CH5} fig5_5 --runs {{params.runs}} --snapshots {{input.snapshots}}"
             " --out {output.png} > {log} 2>&1"
@@ -206,6 +222,8 @@ if H2["enabled"]:
         resources:
             mem_mb=4000,
             runtime=20,
+        conda:
+            "../envs/galsph.yaml"
         shell:
             f"{_CH5} fig5_6 --h2 {{input.h2}} --snapshots {{input.snapshot}} --out {{output.png}}"
             " > {log} 2>&1"
@@ -225,6 +243,8 @@ if H2["enabled"]:
         resources:
             mem_mb=4000,
             runtime=10,
+        conda:
+            "../envs/galsph.yaml"
         shell:
             f"{_CH5} fig5_7 --h2 {{input.h2}} --snapshots {{input.snapshots}} --out {{output.png}}"
             " > {log} 2>&1"
@@ -245,6 +265,8 @@ if H2["enabled"]:
             resources:
                 mem_mb=4000,
                 runtime=10,
+            conda:
+                "../envs/galsph.yaml"
             shell:
                 f"{_CH5} fig5_8 --sweep {{input}} --out {{output.png}} > {{log}} 2>&1"
 
@@ -262,6 +284,8 @@ if H2["enabled"]:
             resources:
                 mem_mb=4000,
                 runtime=10,
+            conda:
+                "../envs/galsph.yaml"
             shell:
                 f"{_CH5} fig5_9 --sweep {{input.sweep}} --snapshots {{input.snapshot}}"
                 " --out {output.png} > {log} 2>&1"
@@ -282,6 +306,8 @@ if H2["enabled"]:
             resources:
                 mem_mb=4000,
                 runtime=20,
+            conda:
+                "../envs/galsph.yaml"
             shell:
                 f"{_CH5} fig5_10 --h2 {{input.h2}} --snapshots {{input.snapshots}}"
                 " --out {output.png} > {log} 2>&1"
@@ -301,6 +327,8 @@ if H2["enabled"]:
         resources:
             mem_mb=4000,
             runtime=20,
+        conda:
+            "../envs/galsph.yaml"
         shell:
             f"{_CH6} fig6_4 --h2 {{input.h2}} --snapshots {{input.snapshot}} --out {{output.png}}"
             " > {log} 2>&1"
@@ -320,6 +348,8 @@ if H2["enabled"]:
         resources:
             mem_mb=4000,
             runtime=10,
+        conda:
+            "../envs/galsph.yaml"
         shell:
             f"{_CH6} fig6_5 --h2 {{input.h2}} --snapshots {{input.snapshot}} --out {{output.png}}"
             " > {log} 2>&1"
@@ -340,6 +370,8 @@ if H2["enabled"]:
         resources:
             mem_mb=4000,
             runtime=10,
+        conda:
+            "../envs/galsph.yaml"
         shell:
             f"{_CH6} fig6_6 --runs {{params.runs}} --out {{output.png}} > {{log}} 2>&1"
 
@@ -355,6 +387,8 @@ if H2["enabled"]:
         resources:
             mem_mb=2000,
             runtime=20,
+        conda:
+            "../envs/galsph.yaml"
         shell:
             f"{_CH5} h2_integration --out {{output.png}} > {{log}} 2>&1"
 
@@ -375,6 +409,8 @@ if H2["enabled"]:
         resources:
             mem_mb=4000,
             runtime=10,
+        conda:
+            "../envs/galsph.yaml"
         shell:
             f"{_CH5} h2_variants --runs {{params.runs}} --reference {{params.reference}}"
             " --out {output.png} > {log} 2>&1"
@@ -396,6 +432,8 @@ if H2["enabled"]:
         resources:
             mem_mb=4000,
             runtime=10,
+        conda:
+            "../envs/galsph.yaml"
         shell:
             f"{_CH5} h2_resolution --runs {{params.runs}} --t-max {{params.t_max}}"
             " --out {output.png} > {log} 2>&1"
@@ -418,6 +456,8 @@ if H2["enabled"]:
         resources:
             mem_mb=4000,
             runtime=10,
+        conda:
+            "../envs/galsph.yaml"
         shell:
             f"{_CH5} h2_summary --numbers {{input.numbers}} --runs {{params.runs}}"
             " --out {output} > {log} 2>&1"

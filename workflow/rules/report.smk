@@ -30,6 +30,8 @@ rule report:
     resources:
         mem_mb=2000,
         runtime=10,
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "python -m galsph.report --manifest {input.manifest} --out {output}"
         " --label {params.label:q} > {log} 2>&1"

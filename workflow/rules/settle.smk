@@ -33,6 +33,8 @@ rule settle:
     resources:
         mem_mb=SETTLE["mem_mb"],
         runtime=SETTLE["runtime"],
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "galsph settle --n {wildcards.n} --n-arms {wildcards.arms} --seed {params.seed}"
         " --potential {params.potential} --switch-on {params.switch_on}"
@@ -59,6 +61,8 @@ rule ics:
     resources:
         mem_mb=ICS["mem_mb"],
         runtime=ICS["runtime"],
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "galsph ics --settled {input} {params.options} --seed {params.seed}"
         " --scale-height {params.scale_height} --dispersion {params.dispersion}"
@@ -79,6 +83,8 @@ rule fig4_1:
     resources:
         mem_mb=1000,
         runtime=10,
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "python -m galsph.plots.ch4 fig4_1 --spacing {params.spacing} --out {output.png}"
         " > {log} 2>&1"
@@ -100,6 +106,8 @@ rule fig4_2:
     resources:
         mem_mb=2000,
         runtime=10,
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "python -m galsph.plots.ch4 fig4_2 --settled {input} --shown {params.shown}"
         " --out {output.png} > {log} 2>&1"
@@ -116,5 +124,7 @@ rule potential_table:
     resources:
         mem_mb=1000,
         runtime=10,
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "python -m galsph.plots.ch4 potential_table --out {output} > {log} 2>&1"

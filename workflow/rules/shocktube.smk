@@ -27,6 +27,8 @@ rule shocktube:
     resources:
         mem_mb=config["shocktube"]["mem_mb"],
         runtime=config["shocktube"]["runtime"],
+    conda:
+        "../envs/galsph.yaml"
     shell:
         "galsph shocktube {params.options} --threads {threads} --no-progress"
         " --history {output.history} --history-samples {params.samples} --on-guard record"
