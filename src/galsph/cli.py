@@ -464,13 +464,21 @@ def _add_ics(subparsers):
         help="3D SPH initial conditions of the disk from settled particles (Section 4.5)",
         description="Turn settled test particles into 3D SPH initial conditions: Gaussian "
         "heights, velocity dispersions of a fraction of the orbital speed, equal masses and a "
-        "temperature (one value, or the two-phase medium of Section 6.1).",
+        "temperature (one value, or the two-phase medium of Section 6.1). Or take a peer's "
+        "initial conditions from a Phantom dump (--from-phantom, read with sarracen).",
     )
-    p.add_argument("--settled", required=True, metavar="SETTLED.nc",
-                   help="output of `galsph settle`")
+    source = p.add_mutually_exclusive_group(required=True)
+    source.add_argument("--settled", metavar="SETTLED.nc", help="output of `galsph settle`")
+    source.add_argument("--from-phantom", metavar="DUMP",
+                        help="a Phantom dump (gas only; needs sarracen): its particles, "
+                        "converted from its udist/umass/utime to kpc, Msun, km/s")
     p.add_argument("--out", required=True, metavar="ICS.nc", help="output netCDF file")
-    gas = p.add_mutually_exclusive_group(required=True)
-    gas.add_argument("--temperature", type=float, metavar="K", help="one temperature for all")
+    p.add_argument("--potential", metavar="YAML",
+                   help="--from-phantom: the potential to store, a YAML mapping of "
+                   "GalacticPotential options (default {}: the thesis's)")
+    gas = p.add_mutually_exclusive_group()
+    gas.add_argument("--temperature", type=float, metavar="K",
+                     help="one temperature for all (--from-phantom: instead of the dump's)")
     gas.add_argument("--two-phase", action="store_true",
                      help="half the particles cold, half warm, at random (Section 6.1)")
     p.add_argument("--cold-temperature", type=float, default=100.0, metavar="K",
@@ -491,6 +499,12 @@ def _add_ics(subparsers):
 
 def _run_ics(args):
     p = args.parser
+    if args.from_phantom is not None:
+        return _run_ics_from_phantom(args)
+    if args.potential is not None:
+        p.error("--potential: only with --from-phantom (--settled keeps its own potential)")
+    if args.temperature is None and not args.two_phase:
+        p.error("one of the arguments --temperature --two-phase is required")
     if args.temperature is not None:
         _finite_number(p, "--temperature", args.temperature, 0.0)
     _finite_number(p, "--cold-temperature", args.cold_temperature, 0.0)
@@ -526,6 +540,89 @@ def _run_ics(args):
         p.error(str(err))
     write_dataset(ds, out)
     log.info("wrote %s (%d particles)", out, ds.sizes["particle"])
+    return 0
+
+
+def _run_ics_from_phantom(args):
+    """`galsph ics --from-phantom DUMP`: a Phantom dump as disk initial conditions."""
+    p = args.parser
+    if args.two_phase:
+        p.error("--two-phase: not with --from-phantom (the dump's own temperatures are kept)")
+    for dest in ("cold_temperature", "warm_temperature", "disk_mass", "seed", "scale_height",
+                 "dispersion", "threads"):
+        if getattr(args, dest) != p.get_default(dest):
+            p.error(f"--{dest.replace('_', '-')}: has no effect with --from-phantom (the dump "
+                    "gives the particles)")
+    if args.temperature is not None:
+        _finite_number(p, "--temperature", args.temperature, 0.0)
+    out = _checked_output(p, args.out)
+    if Path(args.from_phantom).absolute() == out.absolute():
+        p.error(f"--out {args.out}: would overwrite the --from-phantom input")
+
+    from galsph.errors import InputError
+    from galsph.export import ics_from_phantom
+    from galsph.io import write_dataset
+
+    try:
+        ds = ics_from_phantom(args.from_phantom, potential=args.potential or "{}",
+                              temperature=args.temperature)
+    except InputError as err:
+        message = str(err)
+        p.error(message if message.startswith("--") else f"--from-phantom {message}")
+    write_dataset(ds, out)
+    log.info("wrote %s (%d particles from %s)", out, ds.sizes["particle"], args.from_phantom)
+    return 0
+
+
+# --- export: snapshots for other codes (GADGET/SWIFT HDF5, Phantom) ---------------------------
+
+
+def _add_export(subparsers):
+    p = subparsers.add_parser(
+        "export",
+        help="a disk snapshot as GADGET/SWIFT HDF5 or a Phantom dump",
+        description="Write a disk snapshot (a snapshot or initial-conditions netCDF, or the last "
+        "snapshot of a `galsph disk` run folder, or the one at --time) in a format other SPH "
+        "tools read: GADGET/SWIFT-style HDF5 (PartType0, Header, Units) or a Phantom full dump "
+        "(sarracen.read_phantom, splash). Units: kpc, Msun, km/s.",
+    )
+    p.add_argument("source", metavar="RUN_OR_SNAPSHOT",
+                   help="a disk snapshot netCDF, or a disk run folder")
+    p.add_argument("--format", required=True, dest="fmt", metavar="FORMAT",
+                   help="gadget-hdf5 or phantom")
+    p.add_argument("--out", required=True, metavar="FILE", help="output file")
+    p.add_argument("--time", type=float, metavar="MYR",
+                   help="run folder: the snapshot at this time (default the last)")
+    p.set_defaults(run=_run_export, parser=p)
+
+
+def _run_export(args):
+    p = args.parser
+    from galsph.export import FORMATS
+
+    if args.fmt not in FORMATS:
+        p.error(f"--format {args.fmt}: unknown (use one of {', '.join(FORMATS)})")
+    if args.time is not None:
+        _finite_number(p, "--time", args.time, 0.0, strict=False)
+    out = Path(args.out)
+    if out.is_dir():
+        p.error(f"--out {args.out}: is a directory")
+    _probe(p, "--out", out)
+
+    from galsph.errors import InputError
+    from galsph.export import find_snapshot, read_snapshot, write_gadget_hdf5, write_phantom
+
+    try:
+        source = find_snapshot(args.source, args.time)
+        if source.absolute() == out.absolute():
+            p.error(f"--out {args.out}: would overwrite the snapshot it exports")
+        ds = read_snapshot(source)
+        # write_phantom refuses unequal masses before it opens the output
+        (write_gadget_hdf5 if args.fmt == "gadget-hdf5" else write_phantom)(ds, out)
+    except InputError as err:
+        message = str(err)
+        p.error(message if message.startswith("--") else f"RUN_OR_SNAPSHOT {message}")
+    log.info("wrote %s (%s) from %s", out, args.fmt, source)
     return 0
 
 
@@ -1171,6 +1268,7 @@ def build_parser():
     _add_h2(subparsers)
     _add_h2_parcel(subparsers)
     _add_clumps(subparsers)
+    _add_export(subparsers)
     return parser
 
 

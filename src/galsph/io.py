@@ -200,12 +200,14 @@ def cf_dataset(ds):
     `Conventions` attribute, and a `time` coordinate with `standard_name` time, `axis` T and
     `units`.  A dataset with a `time` variable keeps it (metadata added where missing); a
     snapshot, whose time is its `time` attribute (in `time_units`), gains a scalar `time`
-    coordinate of the same value, which read_dataset drops again, so that galsph reads back
-    the dataset it wrote.  No variable's values or name change."""
+    coordinate of the same value.  read_dataset drops both again (the scalar coordinate and
+    `Conventions`), so that galsph reads back the dataset it wrote.  No variable's values or
+    name change."""
     ds = ds.copy(deep=False)
     ds.attrs = {"Conventions": CF_CONVENTIONS, **{k: v for k, v in ds.attrs.items()
                                                   if k != "Conventions"}}
-    if "time" not in ds.variables and "time" in ds.attrs:
+    if ("time" not in ds.variables and "time" not in ds.dims
+            and isinstance(ds.attrs.get("time"), (int, float, np.integer, np.floating))):
         ds = ds.assign_coords(time=((), float(ds.attrs["time"]),
                                     {"units": str(ds.attrs.get("time_units", "1")),
                                      "long_name": "simulation time"}))
@@ -240,8 +242,12 @@ def read_dataset(path, expected=None, variables=(), attrs=()):
             ds = ds.load()
     except Exception as exc:  # netCDF4 raises OSError, ValueError, RuntimeError...
         raise InputError(f"{path} is not a readable netCDF dataset ({exc})") from None
-    if "time" in ds.coords and ds["time"].ndim == 0 and "time" in ds.attrs:
+    if ("time" in ds.coords and ds["time"].ndim == 0 and "time" in ds.attrs
+            and ds["time"].values.dtype.kind == "f"
+            and float(ds["time"].values) == ds.attrs["time"]):
         ds = ds.drop_vars("time")  # the CF copy of the `time` attribute (cf_dataset)
+    if ds.attrs.get("Conventions") == CF_CONVENTIONS:  # a property of the file, added again
+        del ds.attrs["Conventions"]                    # by write_dataset
     if expected is not None:
         require(ds, path, expected, variables, attrs)
     return ds
