@@ -239,3 +239,44 @@ def test_force_criterion_on_a_cold_ring(force_criterion, lz_tolerance):
     d_r = np.hypot(sim.x[o, 0], sim.x[o, 1]) - np.hypot(ref.x[o_ref, 0], ref.x[o_ref, 1])
     assert np.median(np.abs(d_r)) < 0.05 * np.median(ref.h)
     assert np.median(sim.rho) == pytest.approx(np.median(ref.rho), rel=0.01)
+
+
+def _sound_wave(alpha, n=12, t_end=1.0, **params):
+    """A travelling isothermal sound wave (amplitude 1e-3 c, one wavelength across the periodic
+    box, period 1) after `t_end`: v_x of the particles in id order, the exact v_x, the run."""
+    amp, k = 1e-3, 2.0 * np.pi
+    x0 = lattice(n)
+    x = x0.copy()
+    x[:, 0] = (x0[:, 0] + amp / k * np.cos(k * x0[:, 0])) % 1.0  # rho = 1 + amp sin(k x)
+    v = np.zeros_like(x)
+    v[:, 0] = amp * np.sin(k * x0[:, 0])
+    p = SPHParameters(eos="isothermal", integrator="leapfrog", dt_max=0.05, alpha=alpha,
+                      **params)
+    sim = Simulation(x, v, np.full(n ** 3, 1.0 / n ** 3), p, box=periodic_box(), cs=1.0)
+    sim.advance_to(t_end)
+    exact = amp * np.sin(k * x0[:, 0] - k * t_end)
+    return sim.v[sim.sorted_by_id(), 0] / amp, exact / amp, sim
+
+
+@pytest.mark.parametrize("alpha", [1.0, 0.0])
+def test_phantom_signal_speed_keeps_a_sound_wave(alpha):
+    """Phantom's v_sig = c + beta max|mu| gives the alpha = 1 gas of the disks steps 2.2 times
+    longer than Monaghan's c + h|div v| + 1.2 (alpha c + beta max|mu|), and the wave after one
+    period differs between the two by < 1% of its amplitude, a small part of what the viscosity
+    itself takes (22% at alpha = 1); at alpha = 0 the two criteria are the same.  (Measured:
+    0.45% apart at 12^3 and 0.14% at 16^3, with half the updates; the phantom step turns
+    unstable near C = 1, where the wave is 27% off: benchmarks/2026-12-18-signal-speed.)"""
+    vm, exact, mon = _sound_wave(alpha, signal_speed="monaghan1989")
+    vp, _, pha = _sound_wave(alpha, signal_speed="phantom")
+    apart = np.sqrt(np.mean((vp - vm) ** 2))
+    if alpha == 0.0:
+        assert apart == 0.0 and pha.particle_updates == mon.particle_updates
+        return
+    assert pha.particle_updates < 0.55 * mon.particle_updates
+    assert apart < 1e-2
+    assert apart < 0.05 * np.sqrt(np.mean((vm - exact) ** 2))
+
+
+def test_unknown_signal_speed_is_refused():
+    with pytest.raises(ValueError, match="signal_speed='bogus'.*monaghan1989, phantom"):
+        SPHParameters(signal_speed="bogus")

@@ -5,6 +5,8 @@ at the start of its step from the Courant and force criteria (Benz 1990; Monagha
 
     dt_C = C h / (c + h |div v| + 1.2 (alpha c + beta max_j |mu_ij|)),   dt_F = f sqrt(h / |a|),
 
+(or, with signal_speed="phantom", dt_C = C h / (c + beta max_j |mu_ij|), Price et al. 2018),
+
 limited to at most 2^limiter_levels times the smallest step among its neighbours.  A step may only
 lengthen when the current time is a multiple of the longer step, so that steps nest and all
 particles meet at every multiple of dt_max ("sync points", where snapshots and checkpoints are
@@ -97,12 +99,17 @@ def predict(tick, tick_dt, ndim, xb, kx, vb, kv, ub, ku, alb, kal, hb, divv, th,
 
 @njit(cache=True, error_model="numpy", parallel=True)
 def choose_bins(idx, h, c, divv, alpha, beta_fixed, mu_max, acc, neighbour_bin, courant,
-                force_factor, dt_max, max_bin, limiter_levels, wanted):
-    """Bin each particle starting a step asks for (Courant, force, limiter); -1 below the floor."""
+                monaghan1989, force_factor, dt_max, max_bin, limiter_levels, wanted):
+    """Bin each particle starting a step asks for (Courant, force, limiter); -1 below the floor.
+
+    v_sig is Monaghan's (1989) if `monaghan1989`, else c + beta max|mu| (Phantom's form)."""
     for k in prange(idx.shape[0]):
         i = idx[k]
         beta = beta_fixed if beta_fixed >= 0.0 else 2.0 * alpha[i]
-        vsig = c[i] + h[i] * abs(divv[i]) + 1.2 * (alpha[i] * c[i] + beta * mu_max[i])
+        if monaghan1989:
+            vsig = c[i] + h[i] * abs(divv[i]) + 1.2 * (alpha[i] * c[i] + beta * mu_max[i])
+        else:
+            vsig = c[i] + beta * mu_max[i]
         dt = np.inf
         if vsig > 0.0:
             dt = courant * h[i] / vsig
@@ -603,7 +610,8 @@ class Simulation:
         if starting.size:
             wanted = np.empty(self.n, dtype=np.int64)
             choose_bins(starting, self.h, c, self.divv, self.alpha, p.beta_fixed, self.mu_max,
-                        acc_step, self.neighbour_bin, p.courant, p.force_factor, p.dt_max,
+                        acc_step, self.neighbour_bin, p.courant,
+                        p.signal_speed == "monaghan1989", p.force_factor, p.dt_max,
                         p.max_bin, p.limiter_levels, wanted)
             w = wanted[starting]
             if np.any(w < 0):

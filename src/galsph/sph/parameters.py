@@ -15,6 +15,7 @@ EOS_KINDS = ("isothermal", "adiabatic")
 INTEGRATORS = ("rk2", "leapfrog")
 TIMESTEPPING = ("individual", "global")
 FORCE_CRITERIA = ("total", "hydro")
+SIGNAL_SPEEDS = ("monaghan1989", "phantom")
 
 
 @dataclass(frozen=True)
@@ -40,6 +41,11 @@ class SPHParameters:
       h_tolerance     the h iteration stops when a Newton step changes h by less than this
                       fraction of h; the density then matches the sum to ~h_tolerance^2
       courant         Courant factor C in dt = C h / v_sig
+      signal_speed    v_sig of that condition: monaghan1989 (c + h |div v| + 1.2 (alpha c +
+                      beta max|mu|), Monaghan 1989, the form of Benz's and Bate's codes; the
+                      default) | phantom (c + beta max|mu|, the signal speed of Phantom's Courant
+                      condition, Price et al. 2018, with alpha^AV = 1: for gas at rest and
+                      alpha = 1 a step 2.2 times longer)
       force_factor    factor f in dt = f sqrt(h/|a|)
       force_criterion which acceleration |a| in that criterion is: total (SPH + external field,
                       the default) | hydro (the SPH acceleration only, so that a smooth external
@@ -76,6 +82,7 @@ class SPHParameters:
     hfact: float = 1.2
     h_tolerance: float = 1e-3
     courant: float = 0.3
+    signal_speed: str = "monaghan1989"
     force_factor: float = 0.25
     force_criterion: str = "total"
     integrator: str = "rk2"
@@ -102,6 +109,8 @@ class SPHParameters:
             bad("timestepping", f"choose from {', '.join(TIMESTEPPING)}")
         if self.force_criterion not in FORCE_CRITERIA:
             bad("force_criterion", f"choose from {', '.join(FORCE_CRITERIA)}")
+        if self.signal_speed not in SIGNAL_SPEEDS:
+            bad("signal_speed", f"choose from {', '.join(SIGNAL_SPEEDS)}")
         if self.ndim not in (1, 2, 3):
             bad("ndim", "must be 1, 2 or 3")
         if not self.gamma > 1.0:
