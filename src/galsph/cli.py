@@ -914,6 +914,10 @@ def _add_disk(subparsers):
                    help="acceleration in the step criterion 0.25 sqrt(h/|a|): the SPH one alone "
                    "(hydro, default: the galactic field does not set the step, about 30%% fewer "
                    "updates) or SPH + field (total; benchmarks/2026-12-18-amd-epyc-2vcpu/)")
+    p.add_argument("--signal-speed", choices=["phantom", "monaghan1989"],
+                   help="signal speed of the Courant condition: c + beta max|mu| (phantom, "
+                   "default) or c + h|div v| + 1.2 (alpha c + beta max|mu|) (monaghan1989, "
+                   "the engine's default elsewhere; benchmarks/2026-12-18-signal-speed/)")
     _add_long_run_options(p)
     p.set_defaults(run=_run_disk, parser=p)
 
@@ -956,6 +960,7 @@ def _run_disk(args):
                          temperature=args.temperature, two_phase=args.two_phase,
                          integrator=args.integrator, alpha=args.alpha, courant=args.courant,
                          force_criterion=args.force_criterion,
+                         signal_speed=args.signal_speed,
                          checkpoint_every=args.checkpoint_every,
                          progress=sys.stderr.isatty() if args.progress is None else args.progress)
     except InputError as err:

@@ -119,6 +119,30 @@ def test_default_step_leaves_the_galactic_field_out():
     assert angular_momentum_z(hydro) == pytest.approx(angular_momentum_z(total), rel=1e-4)
 
 
+def test_default_signal_speed_is_phantoms():
+    """The disk's Courant condition takes Phantom's signal speed c + beta max|mu|
+    (SIGNAL_SPEED): on a small 10^4 K disk over 8 Myr, where the Courant condition sets the
+    steps, it takes far fewer updates than Monaghan's (1989) form and keeps the gas in the same
+    places, with the same density and L_z (measured: 61% of the updates, median offset h/220,
+    median density 7e-4 and L_z 9e-6 apart)."""
+    from galsph import units
+    from galsph.experiments.disk import angular_momentum_z, setup_disk
+
+    runs = []
+    for signal in (None, "monaghan1989"):
+        sim, _ = setup_disk(tiny_ics(n=12000), temperature=1e4, snapshot_every=8.0,
+                            signal_speed=signal)
+        sim.advance_to(8.0 / units.KPC_PER_KMS_IN_MYR)
+        runs.append(sim)
+    pha, mon = runs
+    assert pha.params.signal_speed == "phantom" and mon.params.signal_speed == "monaghan1989"
+    assert pha.particle_updates < 0.7 * mon.particle_updates
+    offset = np.linalg.norm(pha.x[pha.sorted_by_id()] - mon.x[mon.sorted_by_id()], axis=1)
+    assert np.median(offset) < 0.02 * np.median(mon.h)
+    assert np.median(pha.rho) == pytest.approx(np.median(mon.rho), rel=3e-3)
+    assert angular_momentum_z(pha) == pytest.approx(angular_momentum_z(mon), rel=5e-5)
+
+
 @pytest.mark.parametrize("timestepping, bound", [("global", 1e-14), ("individual", 1e-5)])
 def test_health_takes_out_the_spiral_torque(timestepping, bound):
     """What the spiral gives the gas (`external_impulse`) accounts for the change of L_z and

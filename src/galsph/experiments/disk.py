@@ -43,6 +43,12 @@ DT_MAX_MYR = 2.0  # upper bound on the largest block step
 # drift of total L_z of ~1e-3 per orbit in an axisymmetric field, from pair forces between
 # particles on different block steps (README, "disk timestep"; tests/sph/test_integrator.py).
 FORCE_CRITERION = "hydro"
+# The Courant condition's signal speed is Phantom's, c + beta max|mu| (Price et al. 2018), not
+# Monaghan's (1989) c + h|div v| + 1.2 (alpha c + beta max|mu|), 2.2 c for this alpha = 1 gas at
+# rest: on the 1e5-particle disks to 100 Myr 27% (50 K) and 41% (10^4 K) fewer updates, with
+# Sigma(R) 0.4-0.6% (L1), the density percentiles < 0.5% and the velocity dispersions < 0.6%
+# apart (README, "disk timestep"; benchmarks/2026-12-18-signal-speed).
+SIGNAL_SPEED = "phantom"
 SNAPSHOT_NAME = "snapshot_{:07.2f}Myr.nc"
 
 
@@ -118,7 +124,7 @@ def setup_disk(ics, temperature=None, two_phase=False, snapshot_every=10.0, pote
     temp = temperatures(ics, temperature, two_phase)
     steps = math.ceil(snapshot_every / DT_MAX_MYR - 1e-9)
     options = {"scheme": "sph", "alpha": 1.0, "integrator": "leapfrog",
-               "force_criterion": FORCE_CRITERION}
+               "force_criterion": FORCE_CRITERION, "signal_speed": SIGNAL_SPEED}
     options.update({k: v for k, v in sph_options.items() if v is not None})
     try:
         params = SPHParameters(ndim=3, eos="isothermal",
