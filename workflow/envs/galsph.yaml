@@ -24,5 +24,6 @@ dependencies:
   - scipy>=1.13
   - tqdm>=4.60
   - pyyaml>=6.0
+  - pytest>=8
   - pip:
       - -e ../..
