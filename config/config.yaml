@@ -59,7 +59,8 @@ shocktube:
 chapter2:
   fig2_1_resolution: 8
 # Test-particle settling and SPH initial conditions of the disk (thesis Section 4.5) at 1e5
-# particles (the thesis settles 1e6 and draws 1e5 of them as Fig 4.2): ~15 s per settled run,
+# particles, 2e5 at 50 K (the thesis settles 1e6 and draws 1e5 of them as Fig 4.2): ~15 s per
+# settled run at 1e5,
 # a few seconds per set of initial conditions on 2 cores.
 settle:
   threads: 2
@@ -68,23 +69,25 @@ ics:
   threads: 2
   sets:
     - {name: T10, n: 100000, temperature: 10}
-    - {name: T50, n: 100000, temperature: 50}
+    - {name: T50, n: 200000, temperature: 50}  # the thesis too runs 50 K finer (4e6 to 1e6)
     - {name: T100, n: 100000, temperature: 100}
     - {name: T1000, n: 100000, temperature: 1000}
     - {name: T10000, n: 100000, temperature: 10000}
     - {name: two-phase, n: 100000, two_phase: true}             # Section 6.1, 1e9 Msun
     - {name: N2-T100, n: 100000, temperature: 100, n_arms: 2}     # Fig 4.8
     - {name: N2-T10000, n: 100000, temperature: 10000, n_arms: 2}
-    # Chapter 4 convergence chart (results/figures/ch4_convergence.png): 50 K at 2.5e4 and 5e4
-    # particles beside T50 (1e5); the contrast and peak density at 100 Myr against N.
+    # Chapter 4 convergence chart (results/figures/ch4_convergence.png): 50 K at 2.5e4, 5e4 and
+    # 1e5 particles beside T50 (2e5); the contrast and peak density at 100 Myr against N.
     - {name: conv-T50-n25000, n: 25000, temperature: 50}
     - {name: conv-T50-n50000, n: 50000, temperature: 50}
+    - {name: conv-T50-n100000, n: 100000, temperature: 50}
     # The 50 K disk in the potential with Phantom's constants (corotation 10.9 kpc, the thesis's
     # stated ~11 kpc; galsph.potentials.NAMED_POTENTIALS), beside Phantom's own run of it in
     # results/figures/disk_rings.png.
     - {name: T50-corotation11, n: 100000, temperature: 50, potential: corotation11}
 disk:
-  # The SPH disk runs (Sections 4.5-4.6, 6.1) at 1e5 particles, a tenth of the thesis's 1e6:
+  # The SPH disk runs (Sections 4.5-4.6, 6.1) at 1e5 particles, a tenth of the thesis's 1e6
+  # (the 50 K runs T50 and T50-tracks at 2e5, the thesis's 4e6 / 20):
   # enough to show the spiral shocks, the temperature dependence of the arm contrast and the
   # spurs of Chapter 4 (see the issue notes for the convergence check against N).
   threads: 2
@@ -99,11 +102,12 @@ disk:
     - {name: N2-T100, ics: N2-T100, temperature: 100, t_end: 100, snapshot_every: 10}
     - {name: N2-T10000, ics: N2-T10000, temperature: 10000, t_end: 100, snapshot_every: 10}
     # Chapter 4 analyses (workflow/rules/figures_ch4.smk): the convergence runs (100 Myr at
-    # 50 K, 2.5e4 and 5e4 particles) and T50 again to 120 Myr with a snapshot every 2 Myr, the
+    # 50 K, 2.5e4, 5e4 and 1e5 particles) and T50 again to 120 Myr with a snapshot every 2 Myr, the
     # particle tracks through the shock of Figs 4.11-4.13 and 4.22 (10 Myr apart the jump in
     # L_z at the shock, a few Myr long, is missed).
     - {name: conv-T50-n25000, ics: conv-T50-n25000, temperature: 50, t_end: 100, snapshot_every: 10}
     - {name: conv-T50-n50000, ics: conv-T50-n50000, temperature: 50, t_end: 100, snapshot_every: 10}
+    - {name: conv-T50-n100000, ics: conv-T50-n100000, temperature: 50, t_end: 100, snapshot_every: 10}
     - {name: T50-tracks, ics: T50, temperature: 50, t_end: 120, snapshot_every: 2}
     - {name: T50-corotation11, ics: T50-corotation11, temperature: 50, t_end: 260,
        snapshot_every: 20}
@@ -140,7 +144,7 @@ h2:
       - {name: current-column, column_time: current}
       - {name: substeps-10, substeps: 10}
       - {name: midpoint-10, column_time: midpoint, substeps: 10}
-  resolution_runs: [conv-T50-n25000, conv-T50-n50000, T50]
+  resolution_runs: [conv-T50-n25000, conv-T50-n50000, conv-T50-n100000, T50]
   resolution_t_max: 100
   figures:
     single_run: T50
@@ -149,14 +153,14 @@ h2:
     fig5_7_times: [100, 290]
     fig5_10_times: [100, 120, 140]
 # Figures and tables of the disk runs (thesis Chapter 4, Section 6.2 dynamics;
-# workflow/rules/figures_ch4.smk) from the runs of disk.runs at 1e5 particles (thesis: 1e6, 4e6
-# at 50 K, 6e6 two-phase). Each figure reads the snapshots nearest the thesis's times; the
+# workflow/rules/figures_ch4.smk) from the runs of disk.runs at 1e5 particles, 2e5 at 50 K
+# (thesis: 1e6, 4e6 at 50 K, 6e6 two-phase). Each figure reads the snapshots nearest the thesis's times; the
 # tracks figures (4.11-4.13, 4.22) read T50-tracks (2 Myr apart); the convergence chart compares
-# 2.5e4, 5e4 and 1e5 particles at 50 K after 100 Myr.
+# 2.5e4, 5e4, 1e5 and 2e5 particles at 50 K after 100 Myr.
 chapter4:
   runs: {t10: T10, t50: T50, t100: T100, t1000: T1000, t10000: T10000, two_phase: two-phase,
          n2_t100: N2-T100, n2_t10000: N2-T10000, tracks: T50-tracks}
-  convergence: [conv-T50-n25000, conv-T50-n50000, T50]
+  convergence: [conv-T50-n25000, conv-T50-n50000, conv-T50-n100000, T50]
   settled: 100000
   threads: 2
 # Molecular cloud catalogues and their figures (thesis Sections 5.4, 6.2.1-6.2.3;
@@ -166,7 +170,8 @@ chapter4:
 # box centred on the arm at R = 7.5 kpc, azimuth -162 deg (x = -7.2, y = -2.3 kpc), where the H2
 # of both runs peaks at 100 Myr; Fig 6.9 is over the quarter x < 0, y < 0. The l-v catalogues:
 # CF1 at 10 Msun per cell on the 50 K and two-phase runs at 100 Myr. The resolution table
-# (results/tables/clumps_resolution.csv) sets the 50 K catalogues at 2.5e4, 5e4 and 1e5 side by side.
+# (results/tables/clumps_resolution.csv) sets the 50 K catalogues at 2.5e4, 5e4, 1e5 and 2e5 side
+# by side.
 clumps:
   threads: 2
   catalogues:
@@ -176,7 +181,7 @@ clumps:
     - {run: T50, time: 100, method: cf2}
     - {run: two-phase, time: 200, method: cf1}
     - {run: two-phase, time: 200, method: cf2}
-  resolution_runs: [conv-T50-n25000, conv-T50-n50000, T50]
+  resolution_runs: [conv-T50-n25000, conv-T50-n50000, conv-T50-n100000, T50]
   cell_pc: 5
   thresholds: {cf1: 100, cf2: 0.001}
   min_particles: 30

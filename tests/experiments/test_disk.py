@@ -96,51 +96,36 @@ def test_killed_run_resumes_to_the_same_snapshots(tmp_path, monkeypatch):
 
 
 
-def test_default_step_leaves_the_galactic_field_out():
-    """The disk's step criterion 0.25 sqrt(h/|a|) takes the SPH acceleration alone
-    (FORCE_CRITERION): on a tiny disk over 8 Myr it takes far fewer updates than with the field
-    in |a| and moves the gas to the same places, with the same density and L_z (measured: 57%
-    of the updates, median offset h/300, median density 2e-4 and L_z 3e-6 apart)."""
+@pytest.mark.parametrize("option, other, temperature, n, offset_h, rho_rel, lz_rel", [
+    # measured: 56% of the updates, median offset h/310, median density 9e-5 and L_z 1e-6 apart
+    ("force_criterion", "total", 50.0, 1500, 0.05, 2e-3, 1e-4),
+    # measured: 61% of the updates, median offset h/220, median density 7e-4 and L_z 9e-6 apart
+    ("signal_speed", "monaghan1989", 1e4, 12000, 0.02, 3e-3, 5e-5)])
+def test_default_disk_step_is_longer_and_moves_the_gas_alike(option, other, temperature, n,
+                                                             offset_h, rho_rel, lz_rel):
+    """The disk's default step options against the engine's: the force criterion
+    0.25 sqrt(h/|a|) on the SPH acceleration alone (FORCE_CRITERION, "hydro", against the field
+    in |a|) and Phantom's signal speed c + beta max|mu| in the Courant condition (SIGNAL_SPEED,
+    against Monaghan's 1989 form; a 10^4 K disk, where the Courant condition sets the steps).
+    On a small disk over 8 Myr each default takes far fewer updates and moves the gas to the
+    same places, with the same density and L_z."""
     from galsph import units
-    from galsph.experiments.disk import angular_momentum_z, setup_disk
+    from galsph.experiments import disk
 
     runs = []
-    for criterion in (None, "total"):
-        sim, _ = setup_disk(tiny_ics(), temperature=50.0, snapshot_every=8.0,
-                            force_criterion=criterion)
+    for value in (None, other):
+        sim, _ = disk.setup_disk(tiny_ics(n=n), temperature=temperature, snapshot_every=8.0,
+                                 **{option: value})
         sim.advance_to(8.0 / units.KPC_PER_KMS_IN_MYR)
         runs.append(sim)
-    hydro, total = runs
-    assert hydro.params.force_criterion == "hydro" and total.params.force_criterion == "total"
-    assert hydro.particle_updates < 0.7 * total.particle_updates
-    offset = np.linalg.norm(hydro.x[hydro.sorted_by_id()] - total.x[total.sorted_by_id()], axis=1)
-    assert np.median(offset) < 0.05 * np.median(total.h)
-    assert np.median(hydro.rho) == pytest.approx(np.median(total.rho), rel=2e-3)
-    assert angular_momentum_z(hydro) == pytest.approx(angular_momentum_z(total), rel=1e-4)
-
-
-def test_default_signal_speed_is_phantoms():
-    """The disk's Courant condition takes Phantom's signal speed c + beta max|mu|
-    (SIGNAL_SPEED): on a small 10^4 K disk over 8 Myr, where the Courant condition sets the
-    steps, it takes far fewer updates than Monaghan's (1989) form and keeps the gas in the same
-    places, with the same density and L_z (measured: 61% of the updates, median offset h/220,
-    median density 7e-4 and L_z 9e-6 apart)."""
-    from galsph import units
-    from galsph.experiments.disk import angular_momentum_z, setup_disk
-
-    runs = []
-    for signal in (None, "monaghan1989"):
-        sim, _ = setup_disk(tiny_ics(n=12000), temperature=1e4, snapshot_every=8.0,
-                            signal_speed=signal)
-        sim.advance_to(8.0 / units.KPC_PER_KMS_IN_MYR)
-        runs.append(sim)
-    pha, mon = runs
-    assert pha.params.signal_speed == "phantom" and mon.params.signal_speed == "monaghan1989"
-    assert pha.particle_updates < 0.7 * mon.particle_updates
-    offset = np.linalg.norm(pha.x[pha.sorted_by_id()] - mon.x[mon.sorted_by_id()], axis=1)
-    assert np.median(offset) < 0.02 * np.median(mon.h)
-    assert np.median(pha.rho) == pytest.approx(np.median(mon.rho), rel=3e-3)
-    assert angular_momentum_z(pha) == pytest.approx(angular_momentum_z(mon), rel=5e-5)
+    default, alt = runs
+    assert getattr(default.params, option) == getattr(disk, option.upper()) != other
+    assert default.particle_updates < 0.7 * alt.particle_updates
+    offset = np.linalg.norm(default.x[default.sorted_by_id()] - alt.x[alt.sorted_by_id()], axis=1)
+    assert np.median(offset) < offset_h * np.median(alt.h)
+    assert np.median(default.rho) == pytest.approx(np.median(alt.rho), rel=rho_rel)
+    assert disk.angular_momentum_z(default) == pytest.approx(disk.angular_momentum_z(alt),
+                                                             rel=lz_rel)
 
 
 @pytest.mark.parametrize("timestepping, bound", [("global", 1e-14), ("individual", 1e-5)])
