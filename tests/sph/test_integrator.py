@@ -264,8 +264,8 @@ def test_phantom_signal_speed_keeps_a_sound_wave(alpha):
     longer than Monaghan's c + h|div v| + 1.2 (alpha c + beta max|mu|), and the wave after one
     period differs between the two by < 1% of its amplitude, a small part of what the viscosity
     itself takes (22% at alpha = 1); at alpha = 0 the two criteria are the same.  (Measured:
-    0.45% apart at 12^3 and 0.14% at 16^3, with half the updates; the phantom step turns
-    unstable near C = 1, where the wave is 27% off: benchmarks/2026-12-18-signal-speed.)"""
+    0.45% apart at 12^3 and 0.14% at 16^3, with half the updates; at alpha = 1 the phantom
+    step turns unstable at C = 1, where the wave is 27% off: benchmarks/2026-12-18-signal-speed.)"""
     vm, exact, mon = _sound_wave(alpha, signal_speed="monaghan1989")
     vp, _, pha = _sound_wave(alpha, signal_speed="phantom")
     apart = np.sqrt(np.mean((vp - vm) ** 2))
