@@ -272,6 +272,7 @@ def base_arguments(files):
         "h2-parcel": ["--n-p", "100", "--temperature", "20", "--t-end", "1", "--column",
                       "shock", "--out", "p.nc"],
         "clumps": ["--h2", f / "h2.nc", "--time", "10", "--method", "cf1", "--out", "c.nc"],
+        "export": [f / "run", "--format", "gadget-hdf5", "--out", "e.hdf5"],
     }
 
 
@@ -294,7 +295,7 @@ INTS = numeric_options(int)
 def test_the_sweep_sees_every_subcommand():
     assert {name for name, _, _ in FLOATS} >= {"shocktube", "disk", "chapter2", "settle", "ics",
                                               "ch3-run", "dispersion", "mass-loading", "h2",
-                                              "h2-parcel", "clumps"}
+                                              "h2-parcel", "clumps", "export"}
     assert len(FLOATS) > 50 and len(INTS) > 20
 
 
