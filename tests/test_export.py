@@ -108,12 +108,16 @@ def test_time_series_keep_their_time_coordinate(tmp_path):
 
 # --- Phantom ----------------------------------------------------------------------------------
 
-def test_phantom_dump_reads_back_with_sarracen(ics_file, tmp_path, capsys):
+def exported_dump(source, out, capsys):
+    """`galsph export SOURCE --format phantom --out OUT`, read back with sarracen."""
     sarracen = pytest.importorskip("sarracen")
-    out = tmp_path / "disk_00000"
-    rc, err = run(["export", ics_file, "--format", "phantom", "--out", out], capsys)
+    rc, err = run(["export", source, "--format", "phantom", "--out", out], capsys)
     assert rc == 0, err
-    sdf = sarracen.read_phantom(str(out))
+    return sarracen.read_phantom(str(out))
+
+
+def test_phantom_dump_reads_back_with_sarracen(ics_file, tmp_path, capsys):
+    sdf = exported_dump(ics_file, tmp_path / "disk_00000", capsys)
     ds = read_dataset(ics_file)
     assert len(sdf) == N
     np.testing.assert_array_equal(sdf["iorig"].to_numpy(), ds["particle"].values)
@@ -135,11 +139,7 @@ def test_phantom_dump_reads_back_with_sarracen(ics_file, tmp_path, capsys):
 
 
 def test_phantom_time_is_in_code_units(run_dir, tmp_path, capsys):
-    sarracen = pytest.importorskip("sarracen")
-    out = tmp_path / "dump"
-    rc, err = run(["export", run_dir, "--format", "phantom", "--out", out], capsys)
-    assert rc == 0, err
-    sdf = sarracen.read_phantom(str(out))
+    sdf = exported_dump(run_dir, tmp_path / "dump", capsys)
     assert sdf.params["time"] * sdf.params["utime"] / units.MYR_S == pytest.approx(20.0)
 
 
@@ -319,7 +319,7 @@ def test_export_bad_input(ics_file, run_dir, tmp_path, capsys):
         ([ics_file, "--format", "vtk"], "--format vtk: unknown"),
         ([run_dir, "--time", "15", "--format", "phantom"], "--time 15: "),
         ([ics_file, "--time", "0", "--format", "phantom"], "only for a run folder"),
-        ([tmp_path / "empty", "--format", "phantom"], "without disk snapshots"),
+        ([tmp_path / "empty", "--format", "phantom"], "holds no snapshot_<t>Myr.nc files"),
     ]
     for args, named in cases:
         err = bad_run(["export", *args, "--out", out], capsys)

@@ -598,10 +598,6 @@ def _add_export(subparsers):
 
 def _run_export(args):
     p = args.parser
-    from galsph.export import FORMATS
-
-    if args.fmt not in FORMATS:
-        p.error(f"--format {args.fmt}: unknown (use one of {', '.join(FORMATS)})")
     if args.time is not None:
         _finite_number(p, "--time", args.time, 0.0, strict=False)
     out = Path(args.out)
@@ -610,15 +606,10 @@ def _run_export(args):
     _probe(p, "--out", out)
 
     from galsph.errors import InputError
-    from galsph.export import find_snapshot, read_snapshot, write_gadget_hdf5, write_phantom
+    from galsph.export import export
 
     try:
-        source = find_snapshot(args.source, args.time)
-        if source.absolute() == out.absolute():
-            p.error(f"--out {args.out}: would overwrite the snapshot it exports")
-        ds = read_snapshot(source)
-        # write_phantom refuses unequal masses before it opens the output
-        (write_gadget_hdf5 if args.fmt == "gadget-hdf5" else write_phantom)(ds, out)
+        _, source = export(args.source, args.fmt, out, args.time)
     except InputError as err:
         message = str(err)
         p.error(message if message.startswith("--") else f"RUN_OR_SNAPSHOT {message}")

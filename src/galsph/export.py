@@ -16,7 +16,6 @@ G = 4.30e-6, so a Phantom run with self-gravity from these dumps needs its units
 (sarracen, splash and a hydro-only run read them as they are).
 """
 import math
-import re
 from pathlib import Path
 
 import h5py
@@ -32,7 +31,6 @@ from .io import (DISK_SNAPSHOT_KINDS, atomic_write, provenance, read_dataset,
 FORMATS = ("gadget-hdf5", "phantom")
 SNAPSHOT_VARIABLES = ("x", "y", "z", "vx", "vy", "vz", "mass", "h", "rho")
 SNAPSHOT_KIND = "a disk snapshot (galsph disk, or galsph ics initial conditions)"
-SNAPSHOT_GLOB = "snapshot_*Myr.nc"
 HFACT = 1.2  # rho = m (hfact / h)^3 (eq 2.7): the engine's and Phantom's default
 
 # galsph's units in cgs: length kpc, mass Msun, velocity km/s, time kpc / (km/s)
@@ -53,27 +51,14 @@ _DTYPES = {"default_int": "<i4", "int8": "<i1", "int16": "<i2", "int32": "<i4",
 
 # --- reading a galsph snapshot ----------------------------------------------------------------
 
-def _run_snapshots(folder):
-    """(time in Myr, path) of the snapshots in a disk-run folder, in time order."""
-    found = []
-    for path in folder.glob(SNAPSHOT_GLOB):
-        match = re.fullmatch(r"snapshot_([0-9.]+)Myr\.nc", path.name)
-        if match:
-            try:
-                found.append((float(match.group(1)), path))
-            except ValueError:
-                pass
-    return sorted(found)
-
-
 def find_snapshot(run_or_snapshot, time=None):
     """The snapshot file `run_or_snapshot` names: itself if a file, else the last snapshot of
     that disk-run folder, or the one at `time` Myr; InputError if there is none."""
+    from .experiments.h2 import snapshot_series
+
     path = Path(run_or_snapshot)
     if path.is_dir():
-        found = _run_snapshots(path)
-        if not found:
-            raise InputError(f"{path}: a folder without disk snapshots ({SNAPSHOT_GLOB})")
+        found = snapshot_series(path, flag=None)
         if time is None:
             return found[-1][1]
         for t, p in found:
@@ -276,10 +261,13 @@ def write_phantom(ds, path):
 
 def export(run_or_snapshot, fmt, out, time=None):
     """Read the snapshot `run_or_snapshot` names (see find_snapshot) and write it to `out` in
-    format `fmt` (one of FORMATS); returns (out, the snapshot's path)."""
+    format `fmt` (one of FORMATS); returns (out, the snapshot's path).  Every check comes
+    before the output is opened (write_phantom refuses unequal masses first)."""
     if fmt not in FORMATS:
         raise InputError(f"--format {fmt}: unknown (use one of {', '.join(FORMATS)})")
     source = find_snapshot(run_or_snapshot, time)
+    if source.absolute() == Path(out).absolute():
+        raise InputError(f"--out {out}: would overwrite the snapshot it exports")
     ds = read_snapshot(source)
     (write_gadget_hdf5 if fmt == "gadget-hdf5" else write_phantom)(ds, out)
     return Path(out), source

@@ -42,22 +42,24 @@ SHOCK_V0 = 15.0  # km/s
 FIXED_LENGTH_PC = 10.0
 
 
-def snapshot_series(run_dir):
-    """[(time in Myr, path)] of the snapshots of a disk run folder, in time order."""
+def snapshot_series(run_dir, flag="--run-dir"):
+    """[(time in Myr, path)] of the snapshots of a disk run folder, in time order; InputError
+    (naming the option `flag`, if any) for a missing folder, none, or two at the same time."""
     run_dir = Path(run_dir)
+    where = f"{flag} {run_dir}" if flag else str(run_dir)
     if not run_dir.is_dir():
-        raise InputError(f"--run-dir {run_dir}: no such folder")
+        raise InputError(f"{where}: no such folder")
     found = []
     for p in run_dir.iterdir():
         m = SNAPSHOT_PATTERN.match(p.name)
         if m:
             found.append((float(m.group(1)), p))
     if not found:
-        raise InputError(f"--run-dir {run_dir}: holds no snapshot_<t>Myr.nc files")
+        raise InputError(f"{where}: holds no snapshot_<t>Myr.nc files")
     found.sort()
     times = [t for t, _ in found]
     if len(set(times)) < len(times):
-        raise InputError(f"--run-dir {run_dir}: two snapshots have the same time")
+        raise InputError(f"{where}: two snapshots have the same time")
     return found
 
 

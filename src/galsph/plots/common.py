@@ -38,7 +38,9 @@ def save_png(fig, path, title, description, dpi=None):
                               "Source": f"galsph {__version__} {git_commit()} "
                                         f"with {software_text()}",
                               "Comment": f"made by: {command_line()}"})
-    pyplot().close(fig)
+    import matplotlib.pyplot as plt  # not pyplot(): closing must not reset the style
+
+    plt.close(fig)
 
 
 # --- the command lines' checks of their inputs and outputs ---------------------------------------
