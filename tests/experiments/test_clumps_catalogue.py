@@ -148,6 +148,19 @@ def test_catalogue_units_and_attrs(catalogues):
                                rtol=2e-3)
 
 
+def test_particle_mass_is_the_grids_among_mixed_masses(data):
+    """A zoom's catalogue: the particles inside the grid are light, the many outside it heavy;
+    the catalogue's particle mass is the one inside (its mass resolution)."""
+    snap, h2, _ = data
+    mass = snap["mass"].values.copy()
+    outside = snap["x"].values >= 7.75  # more than half the particles, outside the grid below
+    mass[outside] *= 15.0
+    heavy = snap.assign(mass=("particle", mass, snap["mass"].attrs))
+    assert np.median(mass) == 15 * M
+    cat = cloud_catalogue(h2, heavy, "cf1", time_myr=T, extent=(7.6, 7.75, -0.2, 0.2))
+    assert cat.attrs["particle_mass_msun"] == M
+
+
 def test_sigma_r34_and_alpha(catalogues, data):
     _, _, truth = data
     for method, cat in catalogues.items():

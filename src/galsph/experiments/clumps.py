@@ -339,7 +339,7 @@ def cloud_catalogue(h2, snapshot, method, time_myr=None, extent=(-10.0, 10.0, -1
              "grid_extent": np.array(grid_extent), "grid_shape": np.array([ny, nx]),
              "time_myr": fr["time"], "run": str(h2.attrs.get("run", "")),
              "n_particles": int(fr["ids"].size), "n_clumps": int(n),
-             "particle_mass_msun": float(np.median(fr["mass"])) if fr["ids"].size else 0.0,
+             "particle_mass_msun": _particle_mass(fr, grid_extent),
              "connectivity": int(connectivity), "rule": rule if method == "cf2" else "",
              "disk_mass_factor": fr["factor"],
              "photodissociation_factor": float(h2["photodissociation_factor"])
@@ -349,6 +349,15 @@ def cloud_catalogue(h2, snapshot, method, time_myr=None, extent=(-10.0, 10.0, -1
              "alpha_radius": ALPHA_RADIUS[method], "alpha_mass": "mass_gas",
              "arm_definition": ARM_DEFINITION, **provenance(config)}
     return xr.Dataset(data, coords=coords, attrs=attrs)
+
+
+def _particle_mass(fr, extent):
+    """The median particle mass (Msun) inside the grid: the mass resolution of the
+    catalogue, also where the particles differ in mass (a zoom's section among coarse gas)."""
+    x, y = fr["x"], fr["y"]
+    inside = (x >= extent[0]) & (x < extent[1]) & (y >= extent[2]) & (y < extent[3])
+    mass = fr["mass"][inside] if inside.any() else fr["mass"]
+    return float(np.median(mass)) if mass.size else 0.0
 
 
 def catalogue_table(ds):
