@@ -90,6 +90,13 @@ def test_zoom_runs_the_mixed_disk_and_reports_contamination(global_run, zoom_run
     assert list(report.time_myr) == [4.0] and bool(report.passed.iloc[0])
     assert report.coarse_mass_fraction.iloc[0] == pytest.approx(fraction)
     assert report.fine_in_section.iloc[0] == n_fine
+    row = report.iloc[0]
+    n_global = snaps[0].sizes["particle"] - (FACTOR - 1) * int(row.parents_split)
+    assert row.factor == FACTOR and row.start_myr == 2.0
+    assert row.n_particles == snaps[0].sizes["particle"] and row.n_particles_global == n_global
+    assert row.fine_particle_mass_msun == pytest.approx(row.coarse_particle_mass_msun / FACTOR,
+                                                        rel=1e-12)
+    assert row.wall_s > 0 and row.global_wall_s > 0  # each run's own log, 2 -> 4 Myr
     config = snaps[-1].attrs["config"]
     assert "zoom:" in config and f"factor: {FACTOR}" in config
 
@@ -119,6 +126,19 @@ def test_fig7_3_draws_the_section_and_its_zoom(global_run, zoom_run, tmp_path):
     assert (tmp_path / "fig7_3.png").stat().st_size > 0
     with pytest.raises(InputError, match="not a snapshot of a zoom run"):
         fig7_3([coarse, coarse], tmp_path / "bad.png")
+
+
+def test_interval_wall_sums_the_logged_cost_of_each_interval(tmp_path):
+    """The wall time from start to time is the sum of each snapshot interval's logged cost
+    (not the difference of the cumulative wall_s, which restarts when a run resumes); NaN
+    where the log lacks either time or is missing."""
+    pd.DataFrame({"time_myr": [0.0, 2.0, 4.0, 6.0], "wall_s": [0.0, 3.0, 1.0, 4.0],
+                  "wall_per_myr_s": [0.0, 1.5, 2.5, 1.5]}).to_csv(tmp_path / "run_log.csv",
+                                                                 index=False)
+    assert zoom_module.interval_wall_s(tmp_path, 2.0, 6.0) == pytest.approx(2 * 2.5 + 2 * 1.5)
+    assert zoom_module.interval_wall_s(tmp_path, 0.0, 2.0) == pytest.approx(3.0)
+    assert math.isnan(zoom_module.interval_wall_s(tmp_path, 1.0, 6.0))
+    assert math.isnan(zoom_module.interval_wall_s(tmp_path / "none", 0.0, 2.0))
 
 
 def test_contaminated_section_fails_with_a_report(global_run, tmp_path, monkeypatch, capsys):

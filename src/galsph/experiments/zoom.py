@@ -11,7 +11,9 @@ run a child came from; a coarse particle's own id).
 
 Contamination: coarse particles that enter the section by T carry K times a fine particle's
 mass.  `zoom_report.csv` gives the coarse mass fraction inside the section at T; above
-CONTAMINATION_LIMIT the run is reported as failed (a wider `buffer` is the cure).
+CONTAMINATION_LIMIT the run is reported as failed (a wider `buffer` is the cure).  The report
+also gives the particle masses and counts and the wall time of the zoom beside that of the
+global run over the same interval (`interval_wall_s`): the cost of the zoom's resolution.
 """
 import csv
 import logging
@@ -19,6 +21,7 @@ import math
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import xarray as xr
 import yaml
 
@@ -140,6 +143,27 @@ def contamination(snapshot, centre, size, frame="snapshot"):
             int(coarse.sum()))
 
 
+def interval_wall_s(run_dir, start, time):
+    """Wall time (s) a run spent evolving from `start` to `time` (Myr): the sum over its
+    `run_log.csv` rows of each snapshot interval's cost (`wall_per_myr_s` times the interval);
+    NaN when the log is missing or does not cover the interval."""
+    path = Path(run_dir) / "run_log.csv"
+    try:
+        log_table = pd.read_csv(path, comment="#", usecols=["time_myr", "wall_per_myr_s"])
+    except (OSError, ValueError, pd.errors.ParserError):
+        return math.nan
+    t = log_table.time_myr.to_numpy(float)
+    cost = log_table.wall_per_myr_s.to_numpy(float)
+    eps = 1e-6
+    if not (np.any(np.abs(t - start) < eps) and np.any(np.abs(t - time) < eps)):
+        return math.nan
+    order = np.argsort(t, kind="stable")
+    t, cost = t[order], cost[order]
+    inside = (t > start + eps) & (t < time + eps)
+    dt = np.diff(t, prepend=t[0])
+    return float(np.sum(cost[inside] * dt[inside]))
+
+
 def zoom(run_dir, time, start, centre, size, factor, out_dir, buffer=None, snapshot_every=None,
          frame="snapshot", threads=None, progress=False, checkpoint_every=600.0):
     """Re-run the section of side `size` (kpc) about `centre` (x, y kpc at `time`, in the
@@ -188,14 +212,23 @@ def zoom(run_dir, time, start, centre, size, factor, out_dir, buffer=None, snaps
                      carry=ZOOM_VARIABLES, zoom=spec, **sph)
     with xr.open_dataset(paths[-1]) as snap:
         fraction, n_fine, n_coarse = contamination(snap.load(), centre, size, frame)
-    row = {"time_myr": float(time), "coarse_mass_fraction": fraction,
+    refined = ics.refinement.values == factor_int
+    row = {"time_myr": float(time), "start_myr": float(start), "factor": factor_int,
+           "coarse_mass_fraction": fraction,
            "fine_in_section": n_fine, "coarse_in_section": n_coarse,
-           "limit": CONTAMINATION_LIMIT, "passed": fraction <= CONTAMINATION_LIMIT}
+           "limit": CONTAMINATION_LIMIT, "passed": fraction <= CONTAMINATION_LIMIT,
+           "parents_split": n_split, "n_particles": ics.sizes["particle"],
+           "n_particles_global": first.sizes["particle"],
+           "fine_particle_mass_msun": float(np.median(ics.mass.values[refined])),
+           "coarse_particle_mass_msun": float(np.median(first.mass.values)),
+           "wall_s": interval_wall_s(out_dir, start, time),
+           "global_wall_s": interval_wall_s(run_dir, start, time)}
     report = Path(out_dir) / REPORT_NAME
     with atomic_write(report) as tmp, tmp.open("w", newline="") as f:
         f.write(csv_header())
         f.write("# the coarse (unsplit) particles' share of the mass inside the section at "
-                "--time\n")
+                "--time; the particle masses (median, Msun); the wall time (s) of the zoom "
+                "and of its global run from --start to --time (run_log.csv)\n")
         writer = csv.DictWriter(f, fieldnames=list(row))
         writer.writeheader()
         writer.writerow(row)
