@@ -118,6 +118,9 @@ disk:
 # is the arm's densest 300 pc cell at R = 6.5-8.5 kpc (415 particles at 2e5).
 # T50-section: the 1.2 x 1.2 kpc section of Fig 6.8 split 15 ways (167 Msun, the thesis's
 # particle mass) from 80 to 100 Myr, about a minute: Fig 6.8's clouds (clumps.section_runs).
+# convergence: that section again at K = 8, 27 and 64 (312, 93 and 39 Msun; zooms
+# T50-section-K8 ...), about 4 minutes with their H2 and catalogues: its clouds against
+# particle mass (results/figures/zoom_convergence.png).
 zoom:
   threads: 2
   runs:
@@ -126,6 +129,7 @@ zoom:
     - {name: T50-section, run: T50, time: 100, start: 80, centre: [-7.2, -2.3], size: 1.2,
        factor: 15}
   fig7_3: fig7.3
+  convergence: {of: T50-section, factors: [8, 27, 64]}
 # Thesis Chapter 3 (Table 3.1, Figs 3.1-3.16) at 1e4 particles per run (the thesis: 2e5, and
 # 2e6 / 3e6 for the fractals); one seed (config/thesis.yaml runs three: the scatter between
 # realisations); the slope against N for two scenes at 5e3, 1e4 and 2e4. All keys:

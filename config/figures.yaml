@@ -583,6 +583,9 @@ extras:
   - id: clumps_summary
     output: results/tables/clumps_summary.csv
     description: "Sections 5.4 and 6.2: the thesis's cloud numbers beside ours"
+  - id: zoom_convergence
+    output: results/figures/zoom_convergence.png
+    description: "Section 6.2: the clouds of one section from zooms at several particle masses (count, largest, H2 in clouds, bound fraction, spectrum slope), each zoom's wall time beside a global run's"
   - id: clumps_resolution
     output: results/tables/clumps_resolution.csv
     description: "Section 6.2: the 50 K catalogues at several particle numbers, against particle mass and the thesis's 30-particle cut"

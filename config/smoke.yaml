@@ -68,6 +68,7 @@ zoom:
     - {name: smoke-zoom, run: smoke-T50, time: 4, start: 2, centre: [7.5, 0.0], size: 1.0,
        factor: 4, buffer: 1.0}
   fig7_3: smoke-zoom
+  convergence: {of: smoke-zoom, factors: [8]}
 # Two tiny Chapter 3 runs (uniform gas with constant-pressure boundaries and a 2.2D fractal with
 # the pressure switch) and the analytic figures, for the workflow test.
 chapter3:
@@ -130,6 +131,8 @@ clumps:
   min_particles: 2
   two_phase_run: smoke-two-phase
   single_run: smoke-T50
+  # the global run (merged over config.yaml, whose section run is its own zoom)
+  section_runs: {single: smoke-T50}
   time: 2
   late_time: 2
   section: [-9.0, -3.0, -6.0, 0.0]

@@ -215,6 +215,8 @@ disk:
     - {name: conv-T50-n1000000, ics: conv-T50-n1000000, temperature: 50, t_end: 120, snapshot_every: 2}
 # Fig 7.3 as the thesis made it: the 300 x 300 pc section of the 50 K run (4e6 particles of
 # 125 Msun) re-run at 80 times the resolution (1.6 Msun per particle), from 80 to 100 Myr.
+# The clouds of the Fig 6.8 section below the thesis's particle mass: zoomed 8 ways (16 Msun)
+# and 27 ways (4.6 Msun), beside the 4e6-particle run itself (results/figures/zoom_convergence).
 zoom:
   threads: 4
   mem_mb: 16000
@@ -222,7 +224,10 @@ zoom:
   runs:
     - {name: fig7.3, run: T50, time: 100, start: 80, centre: [5.15, 5.15], frame: pattern,
        size: 0.3, factor: 80}
+    - {name: T50-section, run: T50, time: 100, start: 80, centre: [-7.2, -2.3], size: 1.2,
+       factor: 8}
   fig7_3: fig7.3
+  convergence: {of: T50-section, factors: [27]}
 # Thesis Chapter 3 at the thesis's particle numbers: 2e5 per run and every N^H point of the
 # fractals (1953125 and 2985984; n_fractal caps both), three seeds, the slope against N up to
 # 2e5 and 1e6 for the fractal.
@@ -276,6 +281,8 @@ clumps:
   cell_pc: 5
   thresholds: {cf1: 100, cf2: 0.001}
   min_particles: 30
+  # Figs 6.7-6.8 from the runs themselves, at the thesis's particle mass
+  section_runs: {single: T50}
   two_phase_run: two-phase
   single_run: T50
   time: 100

@@ -46,6 +46,18 @@ def test_dry_run_builds_every_run(tmp_path, name):
     assert jobs and int(jobs.group(1)) == len(sweep_runs(configfile))
 
 
+@pytest.mark.parametrize("name", ["smoke", "thesis"])
+def test_dry_run_of_a_profile_merged_over_the_default(tmp_path, name):
+    """As the README runs them from the repository: the profile merged over config/config.yaml
+    (its lists replace the default's, its mappings merge key by key), so a key the default
+    sets and the profile does not (clumps.section_runs) must still name one of its runs."""
+    (tmp_path / "config").mkdir()
+    (tmp_path / "config" / "config.yaml").write_text((REPO / "config" / "config.yaml").read_text())
+    result = snakemake("-n", "--configfile", str(REPO / "config" / f"{name}.yaml"),
+                       workdir=tmp_path, timeout=120)
+    assert result.returncode == 0, result.stdout + result.stderr
+
+
 def test_lint(tmp_path):
     result = snakemake("--lint", "--configfile", str(REPO / "config" / "config.yaml"),
                        workdir=tmp_path, timeout=120)

@@ -53,6 +53,32 @@ def test_a_zoom_named_like_a_disk_run_stops_the_plan(tmp_path):
     config = yaml.safe_load(SMOKE.read_text())
     config["zoom"]["runs"][0]["name"] = "smoke-two-phase"
     config["zoom"]["fig7_3"] = "smoke-two-phase"
+    config["zoom"].pop("convergence")
     result = snakemake(tmp_path / "work", _write(tmp_path, config), "-n")
     assert result.returncode != 0
     assert "also the name of a disk run" in result.stdout + result.stderr
+
+
+def test_the_convergence_zooms_rerun_one_section_at_each_factor(tmp_path):
+    """config zoom.convergence: one zoom per factor, named <zoom>-K<factor>, of the same
+    section, times and global run; the figure reads the global run's catalogue (K = 1) and
+    every zoom's with its report."""
+    result = snakemake(tmp_path / "work", SMOKE, "-n", "-p", "results/figures/zoom_convergence.png")
+    assert result.returncode == 0, result.stderr[-3000:]
+    jobs = planned(result)
+    assert "zoom_smoke-zoom-K8" in jobs and "zoom_smoke-zoom" in jobs
+    assert "--factor 8" in result.stdout and "--centre 7.5 0.0" in result.stdout
+    assert "results/clumps/smoke-zoom-K8/cf1_t4.nc" in jobs["clumps"]
+    line = next(l for l in result.stdout.splitlines() if "zoom_convergence --global" in l)
+    assert "--global results/clumps/smoke-T50/cf1_t4.nc" in line
+    assert ("--zooms results/clumps/smoke-zoom/cf1_t4.nc results/clumps/smoke-zoom-K8/cf1_t4.nc"
+            in line)
+    assert "--extent 7.0 8.0 -0.5 0.5" in line
+
+
+def test_a_convergence_of_no_zoom_stops_the_plan(tmp_path):
+    config = yaml.safe_load(SMOKE.read_text())
+    config["zoom"]["convergence"]["of"] = "smoke-T50"
+    result = snakemake(tmp_path / "work", _write(tmp_path, config), "-n")
+    assert result.returncode != 0
+    assert "zoom.convergence.of: 'smoke-T50' is not in zoom.runs" in result.stdout + result.stderr

@@ -244,3 +244,141 @@ def test_bad_input_exits_2_and_writes_nothing(data, tmp_path, capsys, case):
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and err.startswith("galsph: error:")
     assert list(tmp_path.iterdir()) == []
+
+
+SECTION = (-7.8, -6.6, -2.9, -1.7)
+
+
+def section_catalogue(path, run, particle_mass, masses, n_particles, alpha, outside=3):
+    """A CF1 catalogue whose clumps (H2 `masses`) lie in SECTION, plus `outside` large ones
+    outside it, with the particle mass of its run."""
+    k = len(masses)
+    n = k + outside
+    ds = xr.Dataset(
+        {"mass_h2": ("clump", np.r_[masses, np.full(outside, 1e7)]),
+         "n_particles": ("clump", np.r_[n_particles, np.full(outside, 500)]),
+         "alpha_virial": ("clump", np.r_[alpha, np.full(outside, 0.1)]),
+         "x_centre": ("clump", np.r_[np.linspace(-7.7, -6.7, k), np.full(outside, 5.0)]),
+         "y_centre": ("clump", np.r_[np.full(k, -2.3), np.full(outside, 5.0)]),
+         "arm": ("clump", np.ones(n, dtype=bool)),
+         "r_34_pc": ("clump", np.full(n, 20.0)), "r_eff_pc": ("clump", np.full(n, 25.0)),
+         "sigma_kms": ("clump", np.full(n, 2.0))},
+        coords={"clump": np.arange(1, n + 1)},
+        attrs={"experiment": "clumps", "method": "cf1", "time_myr": T, "run": run,
+               "n_particles": 1000, "particle_mass_msun": particle_mass})
+    ds.to_netcdf(path)
+    return path
+
+
+def report(path, factor, wall, global_wall, fraction=0.0):
+    pd.DataFrame({"factor": [factor], "coarse_mass_fraction": [fraction], "wall_s": [wall],
+                  "global_wall_s": [global_wall]}).to_csv(path, index=False)
+    return path
+
+
+@pytest.fixture
+def convergence_inputs(tmp_path):
+    """The global run (2500 Msun: no cloud above 30 particles in the section) and zooms at
+    K = 8 and 27 (clouds of power-law masses, known bound fractions)."""
+    rng = np.random.default_rng(5)
+    cats, reports = {}, {}
+    cats[1] = section_catalogue(tmp_path / "g.nc", "T50", 2500.0, [3e4, 2e4], [12, 8],
+                                [3.0, 0.5])
+    for k, n_clouds in ((8, 40), (27, 60)):
+        m = 1e3 * (1 - rng.uniform(size=n_clouds)) ** (-1 / 0.7)  # dN/dM ~ M^-1.7
+        alpha = np.where(np.arange(n_clouds) % 4 == 0, 0.5, 5.0)  # a quarter bound
+        cats[k] = section_catalogue(tmp_path / f"z{k}.nc", f"T50-K{k}", 2500.0 / k, m,
+                                    np.full(n_clouds, 40), alpha)
+        reports[k] = report(tmp_path / f"r{k}.csv", k, 10.0 * k, 5.0)
+    return cats, reports
+
+
+def test_zoom_convergence_counts_the_section_clouds_and_costs_a_global_run(
+        convergence_inputs, tmp_path):
+    """Per particle mass: the clouds of > 30 particles centred in the section (never those
+    outside), the largest, their H2, the bound fraction and the slope; the global run's cost
+    at a zoom's mass is its own over the interval times K^p."""
+    cats, reports = convergence_inputs
+    out = tmp_path / "out" / "zoom_convergence.png"
+    out.parent.mkdir()
+    argv = ["zoom_convergence", "--global", str(cats[1]), "--zooms", str(cats[27]), str(cats[8]),
+            "--reports", str(reports[27]), str(reports[8]), "--extent", *map(str, SECTION),
+            "--cost-exponent", "1.5", "--out", str(out)]
+    assert clouds.main(argv) == 0
+    table = read_csv(out.with_suffix(".csv"))
+    assert list(table.columns) == clouds.CONVERGENCE_COLUMNS
+    assert list(table["factor"]) == [1, 8, 27]  # heaviest particles first
+    assert list(table["clouds_over_cut"]) == [0, 40, 60]
+    for k, row in zip((8, 27), table.iloc[1:].itertuples()):
+        with xr.open_dataset(cats[k]) as ds:
+            m = ds["mass_h2"].values[:row.clouds_over_cut]
+        assert row.largest_cloud_h2_msun == pytest.approx(m.max(), rel=1e-5)  # CSV digits
+        assert row.h2_in_clouds_msun == pytest.approx(m.sum(), rel=1e-5)
+        assert row.bound_fraction == pytest.approx(np.mean(np.arange(len(m)) % 4 == 0))
+        from galsph.plots.cloud_spectra import region_fit
+        assert row.spectrum_slope == pytest.approx(region_fit(m)["alpha"], rel=1e-5)
+        assert abs(row.spectrum_slope - 1.7) < 4 * row.spectrum_slope_error
+        assert row.global_wall_s_extrapolated == pytest.approx(5.0 * k ** 1.5)
+        assert row.zoom_wall_s == pytest.approx(10.0 * k)
+    numbers = read_csv(out.with_name("zoom_convergence_numbers.csv")).set_index("quantity")
+    near = numbers.loc["single-phase: clouds > 30 particles in the section at the particle "
+                       "mass nearest the thesis's"]
+    assert near["thesis"] == 23 and near["galsph"] == 60  # K = 27: 93 Msun, nearest 167
+    # 40 -> 60 clouds: 20 > sqrt(100), not converged at the lightest pair
+    assert math.isnan(numbers.loc["clouds_over_cut: converged from particle mass", "galsph"])
+
+
+def test_converged_from_is_the_heaviest_mass_of_the_agreeing_tail():
+    rows = [{"particle_mass_msun": m, "largest_cloud_h2_msun": v}
+            for m, v in zip((2500, 312, 167, 93, 39), (1e3, 4e4, 5e4, 5.2e4, 5.3e4))]
+    assert clouds.converged_from(rows, "largest_cloud_h2_msun") == 167
+    rows[-1]["largest_cloud_h2_msun"] = 8e4  # the lightest pair disagrees
+    assert math.isnan(clouds.converged_from(rows, "largest_cloud_h2_msun"))
+    counts = [{"particle_mass_msun": m, "clouds_over_cut": n}
+              for m, n in zip((312, 167, 93), (14, 20, 22))]  # 6 > sqrt(34), 2 <= sqrt(42)
+    assert clouds.converged_from(counts, "clouds_over_cut") == 167
+
+
+@pytest.mark.parametrize("case", ["reports_count", "report_columns", "same_factor"])
+def test_zoom_convergence_bad_input_exits_2_and_writes_nothing(convergence_inputs, tmp_path,
+                                                               capsys, case):
+    cats, reports = convergence_inputs
+    out = tmp_path / "out"
+    out.mkdir()
+    bad = tmp_path / "bad.csv"
+    pd.DataFrame({"factor": [8], "passed": [True]}).to_csv(bad, index=False)
+    zooms, reps = {"reports_count": ([cats[8], cats[27]], [reports[8]]),
+                   "report_columns": ([cats[8]], [bad]),
+                   "same_factor": ([cats[8], cats[8]], [reports[8], reports[8]])}[case]
+    argv = ["zoom_convergence", "--global", str(cats[1]), "--zooms", *map(str, zooms),
+            "--reports", *map(str, reps), "--extent", *map(str, SECTION),
+            "--out", str(out / "z.png")]
+    with pytest.raises(SystemExit) as exit_:
+        clouds.main(argv)
+    assert exit_.value.code == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("galsph: error:")
+    assert list(out.iterdir()) == []
+
+
+def test_clumps_summary_takes_the_section_rows_from_the_section_run(data, tmp_path):
+    """With --single-section-run (a zoom), Fig 6.8's section count comes from that run's
+    catalogue, with its particle mass beside, and a slope row for the section's clouds; the
+    whole-disk rows keep the global run."""
+    zoom = section_catalogue(tmp_path / "zoom.nc", "T50-section", 167.0,
+                             np.geomspace(1e4, 5e4, 21), np.full(21, 40), np.full(21, 2.0))
+    spectra = tmp_path / "spectra.csv"
+    pd.DataFrame({"run": ["T50-section"], "method": ["cf1"], "time_myr": [100],
+                  "subset": ["all"], "alpha": [1.8], "n": [21]}).to_csv(spectra, index=False)
+    out = tmp_path / "summary.csv"
+    cats = [str(data["one"]), str(zoom)]
+    assert clouds.main(["clumps_summary", "--catalogues", *cats, "--spectra", str(spectra),
+                        "--single-section-run", "T50-section", "--out", str(out)]) == 0
+    rows = read_csv(out).set_index(["quantity", "run"])
+    count = rows.loc[("single-phase: clumps > 30 particles in the 1.2 kpc section (Figs 6.7-6.8)",
+                      "T50-section")]
+    assert count["galsph"] == 21 and float(count["thesis"]) == 23 and count["particle_msun"] == 167
+    slope = rows.loc[("mass spectrum slope alpha, the clouds of the single-phase section "
+                      "(Figs 6.7-6.8)", "T50-section")]
+    assert slope["galsph"] == pytest.approx(1.8) and "whole disk" in slope["note"]
+    assert ("single-phase: most massive clump (H2)", "T50") in rows.index

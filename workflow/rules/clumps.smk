@@ -282,7 +282,9 @@ if CLUMP_CATALOGUES:
             lv=lambda w, input: f"--lv {input.lv}" if input.lv else "",
             runs=" ".join(f"--{k.replace('_', '-')} {v}" for k, v in
                           (("two_phase_run", CLUMPS["two_phase_run"]),
-                           ("single_run", CLUMPS["single_run"]))),
+                           ("single_run", CLUMPS["single_run"]),
+                           ("two_phase_section_run", clump_section_run("two")),
+                           ("single_section_run", clump_section_run("single"))) if v),
             times=f"--time {CLUMPS['time']} --late-time {CLUMPS['late_time']}",
             section=_EXT(CLUMPS["section"]),
             quarter=_EXT(CLUMPS["quarter"]),

@@ -219,6 +219,22 @@ ZOOM = config["zoom"]
 ZOOM_RUNS = {z["name"]: z for z in ZOOM["runs"]}
 if len(ZOOM_RUNS) < len(ZOOM["runs"]):
     raise ValueError("config zoom.runs: two zooms have the same name")
+ZOOM_CONVERGENCE = ZOOM.get("convergence") or {}
+if ZOOM_CONVERGENCE:
+    _of = ZOOM_RUNS.get(ZOOM_CONVERGENCE["of"])
+    if _of is None:
+        raise ValueError(f"config zoom.convergence.of: {ZOOM_CONVERGENCE['of']!r} is not in "
+                         "zoom.runs")
+    if _of.get("frame", "snapshot") != "snapshot":
+        raise ValueError("config zoom.convergence.of: its zoom must give its centre in the "
+                         "snapshot frame (the catalogues' frame)")
+    for _k in ZOOM_CONVERGENCE["factors"]:
+        if _k != _of["factor"]:
+            _name = f"{_of['name']}-K{_k}"
+            if _name in ZOOM_RUNS:
+                raise ValueError(f"config zoom.runs {_name}: the name of a zoom of "
+                                 "zoom.convergence")
+            ZOOM_RUNS[_name] = {**_of, "name": _name, "factor": _k}
 for _zoom in ZOOM_RUNS.values():
     if _zoom["name"] in DISK_RUNS:
         raise ValueError(f"config zoom.runs {_zoom['name']}: also the name of a disk run")
@@ -277,7 +293,30 @@ def zoom_targets():
                + [f"results/disk/{name}/zoom_report.csv"]]
     if ZOOM.get("fig7_3"):
         targets += ["results/figures/fig7_3.png", "results/figures/fig7_3_numbers.csv"]
+    if zoom_convergence_on():
+        targets += ["results/figures/zoom_convergence.png",
+                    "results/figures/zoom_convergence_numbers.csv"]
     return targets
+
+
+def zoom_convergence_on():
+    """Whether the config asks for the zoom convergence figure and has its catalogues."""
+    return bool(ZOOM_CONVERGENCE) and clump_run_ok(ZOOM_CONVERGENCE["of"])
+
+
+def zoom_convergence_zooms():
+    """The zooms of the convergence figure (zoom.convergence.of and one per factor), lightest
+    particles last."""
+    of = ZOOM_RUNS[ZOOM_CONVERGENCE["of"]]
+    names = [n for n, z in ZOOM_RUNS.items() if n == of["name"] or n.startswith(
+        f"{of['name']}-K") and z["factor"] in ZOOM_CONVERGENCE["factors"]]
+    return sorted(names, key=lambda n: ZOOM_RUNS[n]["factor"])
+
+
+def zoom_section_extent(zoom):
+    """(xmin, xmax, ymin, ymax) kpc of a zoom's section (its snapshot frame)."""
+    (cx, cy), half = zoom["centre"], 0.5 * zoom["size"]
+    return [cx - half, cx + half, cy - half, cy + half]
 
 def disk_targets():
     """The last snapshot of every configured disk run."""
@@ -606,8 +645,7 @@ def clump_extent_option(run):
     zoom = ZOOM_RUNS.get(run)
     if zoom is None or zoom.get("frame", "snapshot") != "snapshot":
         return ""
-    (cx, cy), half = zoom["centre"], 0.5 * zoom["size"]
-    return f"--extent {cx - half} {cx + half} {cy - half} {cy + half}"
+    return "--extent " + " ".join(str(v) for v in zoom_section_extent(zoom))
 
 
 def clump_section_run(role):

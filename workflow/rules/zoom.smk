@@ -7,6 +7,10 @@ results/disk/<zoom>/zoom_report.csv     the coarse mass fraction inside the sect
 results/figures/fig7_3.png|csv          Fig 7.3: the section in the global run beside its zoom
 results/figures/fig7_3_numbers.csv      the section, factor, particle masses, peak column
                                         density and contamination, the thesis's beside ours
+results/figures/zoom_convergence.png|csv  the CF1 clouds of one zoom's section against
+                                        particle mass: its global run (K = 1) and the zooms
+                                        of config zoom.convergence (`<zoom>-K<factor>`), with
+                                        each zoom's wall time beside a global run's at its mass
 
 One rule per zoom of config `zoom.runs`; each reads the two snapshots of its global run it needs
 (at `start` and at `time`).  A killed zoom resumes from the checkpoints in its folder.  A zoom
@@ -68,3 +72,38 @@ if ZOOM.get("fig7_3"):
         shell:
             "python -m galsph.plots.ch4 fig7_3 --snapshots {input.glob} {input.zoom}"
             " --threads {threads} --out {output.png} > {log} 2>&1"
+
+
+if zoom_convergence_on():
+    _OF = ZOOM_RUNS[ZOOM_CONVERGENCE["of"]]
+    _CONVERGENCE_ZOOMS = zoom_convergence_zooms()
+
+    rule zoom_convergence:
+        input:
+            global_catalogue=clump_path(_OF["run"], "cf1", _OF["time"]),
+            zooms=[clump_path(n, "cf1", _OF["time"]) for n in _CONVERGENCE_ZOOMS],
+            reports=[f"results/disk/{n}/zoom_report.csv" for n in _CONVERGENCE_ZOOMS],
+        output:
+            png="results/figures/zoom_convergence.png",
+            csv="results/figures/zoom_convergence.csv",
+            numbers="results/figures/zoom_convergence_numbers.csv",
+        log:
+            "logs/figures/zoom_convergence.log",
+        benchmark:
+            "logs/figures/zoom_convergence.benchmark.tsv"
+        params:
+            extent=" ".join(str(v) for v in zoom_section_extent(_OF)),
+            phase="two-phase" if DISK_RUNS[_OF["run"]].get("two_phase") else "single-phase",
+            min_particles=CLUMPS["min_particles"],
+            cost_exponent=ZOOM_CONVERGENCE["cost_exponent"],
+        threads: 1
+        resources:
+            mem_mb=2000,
+            runtime=10,
+        conda:
+            "../envs/galsph.yaml"
+        shell:
+            "python -m galsph.plots.clouds zoom_convergence --global {input.global_catalogue}"
+            " --zooms {input.zooms} --reports {input.reports} --extent {params.extent}"
+            " --phase {params.phase} --min-particles {params.min_particles}"
+            " --cost-exponent {params.cost_exponent} --out {output.png} > {log} 2>&1"

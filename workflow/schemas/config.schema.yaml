@@ -129,6 +129,27 @@ properties:
       mem_mb: {type: integer, minimum: 1, default: 6000, description: memory per zoom (MB)}
       runtime: {type: integer, minimum: 1, default: 240, description: wall time per zoom (minutes)}
       fig7_3: {type: string, description: "the zoom (a name of zoom.runs) drawn as Fig 7.3"}
+      convergence:
+        description: >
+          the CF1 clouds of one zoom's section against particle mass
+          (results/figures/zoom_convergence.png): the zoom `of` re-run at each factor of
+          `factors` (zooms named <of>-K<factor>) beside its global run
+        type: object
+        additionalProperties: false
+        required: [of, factors]
+        properties:
+          of: {type: string, description: "a zoom of zoom.runs (its centre in the snapshot frame)"}
+          factors:
+            type: array
+            minItems: 1
+            items: {type: integer, minimum: 2, maximum: 10000}
+          cost_exponent:
+            type: number
+            exclusiveMinimum: 0
+            default: 1.46
+            description: >
+              the engine's cost per simulated Myr grows as N^this: a global run at a zoom's
+              particle mass (benchmarks/2026-12-18-signal-speed: 1.46)
       runs:
         description: one entry per zoom; `run` names a run of disk.runs
         type: array

@@ -15,6 +15,9 @@ clumps_summary  results/tables/clumps_summary.csv: every cloud number the thesis
 clumps_resolution  results/tables/clumps_resolution.csv: the catalogue numbers against the
                 particle mass (the same run at several N), beside the thesis's 167 Msun
                 particles (30 particles = 5000 Msun of hydrogen)
+zoom_convergence  results/figures/zoom_convergence.png: the clouds of one section against
+                particle mass, from its global run and zooms of it at several factors, with
+                the particle mass from which each number has converged and the wall times
 
 Each figure is written with the CSV of what it plots (same name, .csv) and `<name>_numbers.csv`
 (figure, quantity, thesis, thesis_n, galsph, galsph_n, units, note). Positions are those of the
@@ -34,6 +37,7 @@ import pandas as pd
 
 from ..errors import InputError
 from .ch5 import _write_numbers, draw_h2_map, load_h2, snapshot_with_h2
+from .cloud_spectra import THESIS_SLOPES, region_fit
 from .common import (checked_numbers, input_errors, read_input, read_snapshot, read_table,
                      pyplot as _plt, save_png as _save, write_csv as _write_csv)
 
@@ -47,7 +51,7 @@ RESOLUTION_COLUMNS = ["run", "method", "time_myr", "n_disk_particles", "particle
                       "n_10_to_cut", "n_above_cut", "largest_h2_msun", "largest_n_particles",
                       "total_h2_msun", "above_cut_h2_msun"]
 SUMMARY_COLUMNS = ["quantity", "thesis", "thesis_n", "galsph", "galsph_n", "run", "method",
-                   "time_myr", "note"]
+                   "time_myr", "particle_msun", "note"]
 
 
 # --- loading ------------------------------------------------------------------------------------
@@ -399,6 +403,182 @@ def fig6_11(cat, frame, out, min_particles=30):
     return table
 
 
+# --- one section's clouds against particle mass (zoom convergence) ------------------------------
+
+# the thesis's CF1 clouds of > 30 particles in the 1.2 kpc sections of Figs 6.7 / 6.8 (167 Msun
+# per particle)
+THESIS_SECTION_CLOUDS = {"two-phase": 88, "single-phase": 23}
+# A quantity has converged from the particle mass where it stops changing between successive
+# refinements: a cloud count within its Poisson error, a fraction within its binomial error, the
+# slope within its fit errors (added in quadrature), a mass (the largest cloud, the H2 in
+# clouds: no statistical error) within MASS_RTOL, the scatter of the two masses between the
+# K = 15, 27 and 64 zooms of the 50 K section (benchmarks/2026-12-18-zoom).
+MASS_RTOL = 0.15
+ZOOM_REPORT_COLUMNS = ("factor", "coarse_mass_fraction", "wall_s", "global_wall_s")
+CONVERGENCE_COLUMNS = ["factor", "particle_mass_msun", "n_particles", "clouds_over_cut",
+                       "cut_msun", "largest_cloud_h2_msun", "h2_in_clouds_msun",
+                       "bound_fraction", "spectrum_slope", "spectrum_slope_error",
+                       "coarse_mass_fraction", "zoom_wall_s", "global_wall_s",
+                       "global_wall_s_extrapolated", "run"]
+# quantity: (column, error column or rule, units)
+CONVERGED_QUANTITIES = {"clouds_over_cut": ("poisson", "1"),
+                        "largest_cloud_h2_msun": ("mass", "Msun"),
+                        "h2_in_clouds_msun": ("mass", "Msun"),
+                        "bound_fraction": ("binomial", "1"),
+                        "spectrum_slope": ("spectrum_slope_error", "1")}
+
+
+def section_clouds(cat, extent, min_particles=30):
+    """The CF1 clouds of more than `min_particles` particles whose centre lies in `extent`:
+    their number, the largest H2 mass, the H2 in them (Msun), the bound fraction (alpha_G < 1,
+    eq 6.1) and the slope of their H2 mass spectrum (`cloud_spectra.region_fit`)."""
+    f = clump_frame(cat)
+    res = f[(f["n_particles"] > min_particles) & inside(f, extent)]
+    alpha = res["alpha_virial"].to_numpy(float)
+    ok = np.isfinite(alpha)
+    fit = region_fit(res["mass_h2"].to_numpy(float))
+    return {"clouds_over_cut": len(res),
+            "largest_cloud_h2_msun": float(res["mass_h2"].max()) if len(res) else 0.0,
+            "h2_in_clouds_msun": float(res["mass_h2"].sum()),
+            "bound_fraction": float((alpha[ok] < 1).mean()) if ok.any() else np.nan,
+            "n_bound_sample": int(ok.sum()),
+            "spectrum_slope": fit["alpha"], "spectrum_slope_error": fit["alpha_error"]}
+
+
+def _agree(rule, a, b):
+    """Whether two successive values of a quantity agree (CONVERGED_QUANTITIES' rule)."""
+    va, vb = a[rule[0]], b[rule[0]]
+    if not (np.isfinite(va) and np.isfinite(vb)):
+        return False
+    how = rule[1]
+    if how in ("poisson", "mass") and not (va > 0 and vb > 0):
+        return False  # no clouds at one of the two masses: nothing to converge
+    if how == "poisson":
+        return abs(vb - va) <= math.sqrt(va + vb)
+    if how == "mass":
+        return abs(vb - va) <= MASS_RTOL * max(va, vb)
+    if how == "binomial":
+        var = sum(p * (1 - p) / max(n, 1) for p, n in ((va, a["n_bound_sample"]),
+                                                        (vb, b["n_bound_sample"])))
+        return abs(vb - va) <= math.sqrt(max(var, 0.0))
+    return abs(vb - va) <= math.hypot(a[how], b[how])
+
+
+def converged_from(rows, column):
+    """The particle mass (Msun) from which `column` agrees between every successive pair of
+    `rows` (ordered by decreasing particle mass) down to the lightest; NaN when the last pair
+    disagrees (not converged at the lightest particles)."""
+    rule = (column, CONVERGED_QUANTITIES[column][0])
+    mass = np.nan
+    for a, b in zip(rows[-2::-1], rows[:0:-1]):  # from the lightest pair upwards
+        if not _agree(rule, a, b):
+            break
+        mass = a["particle_mass_msun"]
+    return mass
+
+
+def zoom_convergence_table(global_cat, zooms, extent, min_particles=30, cost_exponent=1.46):
+    """One row per particle mass (CONVERGENCE_COLUMNS, heaviest first): the global run's
+    catalogue `global_cat` (K = 1) and each zoom's (`zooms`: (catalogue, zoom report row)
+    pairs) over the same section `extent`.  A global run at a zoom's particle mass is costed
+    as the global run over the zoom's interval times K**cost_exponent (the engine's cost
+    against N per simulated Myr)."""
+    rows = []
+    for cat, report in [(global_cat, None), *zooms]:
+        k = 1 if report is None else int(report["factor"])
+        m = float(cat.attrs.get("particle_mass_msun", np.nan))
+        row = {"factor": k, "particle_mass_msun": m, "cut_msun": min_particles * m,
+               "n_particles": int(cat.attrs.get("n_particles", 0)), "run": catalogue_run(cat),
+               **section_clouds(cat, extent, min_particles)}
+        if report is None:
+            row.update(coarse_mass_fraction=np.nan, zoom_wall_s=np.nan, global_wall_s=np.nan)
+        else:
+            row.update(coarse_mass_fraction=float(report["coarse_mass_fraction"]),
+                       zoom_wall_s=float(report["wall_s"]),
+                       global_wall_s=float(report["global_wall_s"]))
+        rows.append(row)
+    rows.sort(key=lambda r: -r["particle_mass_msun"])
+    walls = [r["global_wall_s"] for r in rows if np.isfinite(r["global_wall_s"])]
+    for r in rows:
+        r["global_wall_s_extrapolated"] = (walls[0] * r["factor"] ** cost_exponent
+                                           if walls else np.nan)
+    return rows
+
+
+def zoom_convergence(global_cat, zooms, out, extent, min_particles=30, cost_exponent=1.46,
+                     phase="single-phase"):
+    """results/figures/zoom_convergence.png (+ .csv, _numbers.csv): the clouds of one section
+    (count above `min_particles` particles, the largest, the H2 in them, the bound fraction,
+    the spectrum slope) and the wall time against particle mass, from the global run (K = 1)
+    and its zooms of that section; the thesis's values at its 167 Msun beside them, and the
+    particle mass from which each quantity has converged (`converged_from`)."""
+    extent = _check_extent(extent)
+    if phase not in THESIS_SECTION_CLOUDS:
+        raise InputError(f"--phase {phase}: choose from {', '.join(THESIS_SECTION_CLOUDS)}")
+    if not zooms:
+        raise InputError("--zooms: give at least one zoom catalogue")
+    rows = zoom_convergence_table(global_cat, zooms, extent, min_particles, cost_exponent)
+    if len({r["factor"] for r in rows}) < len(rows):
+        raise InputError("--zooms: two catalogues of the same factor")
+    table = pd.DataFrame(rows)[CONVERGENCE_COLUMNS]
+    m = table["particle_mass_msun"].to_numpy(float)
+    plt = _plt()
+    fig, axes = plt.subplots(1, 5, figsize=(17, 3.6), layout="constrained")
+    thesis_n = THESIS_SECTION_CLOUDS[phase]
+    axes[0].plot(m, table["clouds_over_cut"], "o-", label="ours")
+    axes[0].plot([THESIS_PARTICLE_MSUN], [thesis_n], "r*", ms=10, label="thesis")
+    axes[0].set(ylabel=f"CF1 clouds > {min_particles} particles")
+    axes[1].plot(m, table["largest_cloud_h2_msun"], "o-", label="largest cloud")
+    axes[1].plot(m, table["h2_in_clouds_msun"], "s--", label="H2 in the clouds")
+    axes[1].set(ylabel=r"H$_2$ mass [M$_\odot$]", yscale="log")
+    axes[2].plot(m, table["bound_fraction"], "o-")
+    axes[2].set(ylabel=r"bound fraction ($\alpha_G$ < 1)", ylim=(0, 1))
+    axes[3].errorbar(m, table["spectrum_slope"], yerr=table["spectrum_slope_error"], fmt="o-",
+                     label="ours")
+    thesis_slope = THESIS_SLOPES[("cf1", phase, 100.0, "all")]
+    axes[3].axhline(thesis_slope, color="r", ls=":",
+                    label=f"thesis, whole disk ({thesis_slope:g})")
+    axes[3].set(ylabel=r"spectrum slope $\alpha$ (dN/dM $\propto$ M$^{-\alpha}$)")
+    axes[4].plot(m, table["zoom_wall_s"], "o-", label="zoom")
+    axes[4].plot(m, table["global_wall_s_extrapolated"], "s--",
+                 label=f"global run (N$^{{{cost_exponent:g}}}$)")
+    axes[4].set(ylabel="wall time over the zoom [s]", yscale="log")
+    for ax in axes:
+        ax.set(xscale="log", xlabel=r"particle mass [M$_\odot$]")
+        ax.axvline(THESIS_PARTICLE_MSUN, color="r", lw=0.8, alpha=0.5)
+        ax.invert_xaxis()
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=7)
+    t = float(global_cat.attrs.get("time_myr", np.nan))
+    fig.suptitle(f"The CF1 clouds of the {phase} section ({extent[0]:g} < x < {extent[1]:g}, "
+                 f"{extent[2]:g} < y < {extent[3]:g} kpc, {t:g} Myr) against particle mass; "
+                 f"red: the thesis's {THESIS_PARTICLE_MSUN:.0f} Msun", fontsize=9)
+    numbers = []
+    near = int(np.argmin(np.abs(np.log(m / THESIS_PARTICLE_MSUN))))
+    numbers.append(("zoom convergence", f"{phase}: clouds > {min_particles} particles in the "
+                    "section at the particle mass nearest the thesis's", thesis_n, "",
+                    int(table["clouds_over_cut"].iloc[near]), int(m[near] + 0.5), "1",
+                    f"at {m[near]:.0f} Msun per particle (K = {table['factor'].iloc[near]})"))
+    for column, (rule, units) in CONVERGED_QUANTITIES.items():
+        mass = converged_from(rows, column)
+        numbers.append(("zoom convergence", f"{column}: converged from particle mass", "", "",
+                        mass, len(rows), "Msun", f"rule: {rule} (NaN: not converged at "
+                        f"{m[-1]:.3g} Msun); value at the lightest: "
+                        f"{table[column].iloc[-1]:.4g} {units}"))
+    description = (
+        f"The clouds of one section against particle mass: the {phase} run "
+        f"{rows[0]['run']} (K = 1) and its zooms (K = "
+        f"{', '.join(str(k) for k in table['factor'].iloc[1:])}) of the section, CF1 clouds "
+        f"of > {min_particles} particles with their centre in it; the wall time of each zoom "
+        "beside a global run at its particle mass (the global run over the same interval "
+        f"times K^{cost_exponent:g}). Issue 14's convergence study; the thesis could not show "
+        "one.")
+    _save(fig, out, "zoom convergence", description)
+    _write_csv(table, Path(out).with_suffix(".csv"))
+    _write_numbers(numbers, out)
+    return table
+
+
 # --- the summary table --------------------------------------------------------------------------
 
 _PATH_RE = re.compile(r"(?P<run>[^/\\]+)[/\\](?P<method>cf1|cf2|lv)_t(?P<time>[0-9.]+)\.nc$")
@@ -471,24 +651,31 @@ def _find(cats, run, method, time):
 def clumps_summary(catalogues, out, spectra=None, lv=None, two_phase_run="two-phase",
                    single_run="T50", time=100.0, late_time=200.0,
                    section=(-7.8, -6.6, -2.9, -1.7), quarter=(-10.0, 0.0, -10.0, 0.0),
-                   min_particles=30):
+                   min_particles=30, section_runs=None):
     """results/tables/clumps_summary.csv: every cloud number of Sections 5.4 and 6.2 beside
-    ours (columns SUMMARY_COLUMNS). `catalogues`: loaded catalogues; `spectra`: the slopes
-    table (read_spectra) or None (the slope rows NaN, with a note); `lv`: the l-v catalogue
-    or None."""
+    ours (columns SUMMARY_COLUMNS), each with the particle mass of the run it comes from.
+    `catalogues`: loaded catalogues; `spectra`: the slopes table (read_spectra) or None (the
+    slope rows NaN, with a note); `lv`: the l-v catalogue or None; `section_runs`: the runs
+    of the section figures ({"two-phase": run, "single-phase": run}, e.g. zooms at the
+    thesis's particle mass; default the global runs), whose clouds give the section rows."""
     section, quarter = _check_extent(section, "--section"), _check_extent(quarter, "--quarter")
+    section_runs = {"two-phase": two_phase_run, "single-phase": single_run,
+                    **{k: v for k, v in (section_runs or {}).items() if v}}
+    particle_msun = {catalogue_run(c): float(c.attrs.get("particle_mass_msun", np.nan))
+                     for c in catalogues}
     rows = []
 
     def row(quantity, thesis, galsph, n, run, method, t, note="", thesis_n=""):
         rows.append({"quantity": quantity, "thesis": thesis, "thesis_n": thesis_n,
                      "galsph": galsph, "galsph_n": n, "run": run, "method": method,
-                     "time_myr": t, "note": note})
+                     "time_myr": t, "particle_msun": particle_msun.get(run, np.nan),
+                     "note": note})
 
     def missing(quantity, thesis, run, method, t, thesis_n=""):
         row(quantity, thesis, np.nan, 0, run, method, t, "no such catalogue", thesis_n)
 
-    for run, kind, n_thesis in ((two_phase_run, "two-phase", 88), (single_run, "single-phase",
-                                                                    23)):
+    for run, kind, n_thesis in ((section_runs["two-phase"], "two-phase", 88),
+                                (section_runs["single-phase"], "single-phase", 23)):
         c = _find(catalogues, run, "cf1", time)
         q = f"{kind}: clumps > {min_particles} particles in the 1.2 kpc section (Figs 6.7-6.8)"
         if c is None:
@@ -591,8 +778,15 @@ def clumps_summary(catalogues, out, spectra=None, lv=None, two_phase_run="two-ph
                time, "arm"),
               ("mass spectrum slope alpha, interarm clouds (Fig 6.12)", 2.9, two_phase_run,
                "cf1", time, "interarm")]
+    for kind, thesis in (("two-phase", 2.35), ("single-phase", 1.6)):
+        run = section_runs[kind]
+        if run not in (two_phase_run, single_run):
+            slopes.append((f"mass spectrum slope alpha, the clouds of the {kind} section "
+                           "(Figs 6.7-6.8)", thesis, run, "cf1", time, "all"))
     for quantity, thesis, run, method, t, subset in slopes:
         value, n, note = _slope(spectra, run, method, t, subset)
+        if "section" in quantity:
+            note += "; the thesis's slope is the whole disk's (Fig 6.10)"
         row(quantity, thesis, value, n, run, method, t, f"dN/dM ~ M^-alpha; {note}")
 
     if lv is not None:
@@ -676,8 +870,25 @@ def main(argv=None):
     p.add_argument("--late-time", type=float, default=200.0, metavar="MYR")
     p.add_argument("--section", type=float, nargs=4, default=[-7.8, -6.6, -2.9, -1.7])
     p.add_argument("--quarter", type=float, nargs=4, default=[-10.0, 0.0, -10.0, 0.0])
+    p.add_argument("--two-phase-section-run", default=None, metavar="RUN",
+                   help="the run of Fig 6.7's section (a zoom; default --two-phase-run)")
+    p.add_argument("--single-section-run", default=None, metavar="RUN",
+                   help="the run of Fig 6.8's section (a zoom; default --single-run)")
     p = sub.add_parser("clumps_resolution")
     p.add_argument("--catalogues", nargs="+", required=True, metavar="CAT.nc")
+    p = sub.add_parser("zoom_convergence")
+    p.add_argument("--global", dest="global_catalogue", required=True, metavar="CAT.nc",
+                   help="the CF1 catalogue of the global run (K = 1)")
+    p.add_argument("--zooms", nargs="+", required=True, metavar="CAT.nc",
+                   help="the CF1 catalogues of its zooms of one section")
+    p.add_argument("--reports", nargs="+", required=True, metavar="ZOOM_REPORT.csv",
+                   help="each zoom's zoom_report.csv, in the order of --zooms")
+    p.add_argument("--extent", type=float, nargs=4, required=True,
+                   metavar=("XMIN", "XMAX", "YMIN", "YMAX"))
+    p.add_argument("--phase", default="single-phase", metavar="single-phase|two-phase")
+    p.add_argument("--cost-exponent", type=float, default=1.46, metavar="P",
+                   help="the engine's cost per simulated Myr grows as N^P (default 1.46, "
+                        "benchmarks/2026-12-18-signal-speed)")
     for action in sub.choices.values():
         action.add_argument("--min-particles", type=int, default=30, metavar="N")
         action.add_argument("--out", required=True, metavar="PNG or CSV")
@@ -689,7 +900,9 @@ def main(argv=None):
                              ("--time", getattr(args, "time", None), 0, False),
                              ("--late-time", getattr(args, "late_time", None), 0, False),
                              ("--section", getattr(args, "section", None), None, True),
-                             ("--quarter", getattr(args, "quarter", None), None, True)])
+                             ("--quarter", getattr(args, "quarter", None), None, True),
+                             ("--cost-exponent", getattr(args, "cost_exponent", None), 0,
+                              True)])
     with input_errors(parser, f"{what}: "):
         if what in ("fig6_7", "fig6_8"):
             cat = load_catalogue(args.catalogue)
@@ -703,6 +916,15 @@ def main(argv=None):
         elif what == "fig6_11":
             fig6_11(load_catalogue(args.catalogue), load_frame(args.snapshot), args.out,
                     args.min_particles)
+        elif what == "zoom_convergence":
+            if len(args.reports) != len(args.zooms):
+                raise InputError(f"--reports: {len(args.reports)} reports for "
+                                 f"{len(args.zooms)} --zooms (one per zoom, in order)")
+            reports = [read_table("--reports", r, ZOOM_REPORT_COLUMNS).iloc[0]
+                       for r in args.reports]
+            zooms = [(load_catalogue(c, "--zooms"), r) for c, r in zip(args.zooms, reports)]
+            zoom_convergence(load_catalogue(args.global_catalogue, "--global"), zooms, args.out,
+                             args.extent, args.min_particles, args.cost_exponent, args.phase)
         elif what == "clumps_resolution":
             resolution_table([load_catalogue(p, "--catalogues") for p in args.catalogues],
                              args.out, args.min_particles)
@@ -712,7 +934,8 @@ def main(argv=None):
             lv = load_catalogue(args.lv, "--lv") if args.lv else None
             clumps_summary(cats, args.out, spectra, lv, args.two_phase_run, args.single_run,
                            args.time, args.late_time, args.section, args.quarter,
-                           args.min_particles)
+                           args.min_particles, {"two-phase": args.two_phase_section_run,
+                                                "single-phase": args.single_section_run})
     return 0
 
 
