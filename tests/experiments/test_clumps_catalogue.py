@@ -16,7 +16,6 @@ from galsph.experiments.clumps import (arm_flags, cloud_catalogue, radius_enclos
                                        velocity_dispersion_1d, virial_parameter)
 from galsph.experiments.disk import snapshot_path
 from galsph.io import write_dataset
-from galsph.potentials import GalacticPotential
 
 T = 100.0
 EXTENT = (7.6, 8.0, -0.2, 0.2)  # kpc: 80 x 80 cells of 5 pc
@@ -206,15 +205,27 @@ def test_dispersion_and_virial_helpers():
     assert np.isnan(virial_parameter(1.0, 1.0, 0.0))
 
 
-def test_arm_flags_at_minimum_and_maximum():
-    pot = GalacticPotential()
-    r = np.array([8.0])
-    ccw = pot.spiral.minimum_azimuths(r, t=T)[0, 0]
-    mid = ccw + math.pi / pot.spiral.n_arms  # half way to the next minimum: a maximum
-    x = 8.0 * np.cos([ccw, mid])
-    y = 8.0 * np.sin([ccw, mid])
-    np.testing.assert_array_equal(arm_flags(pot, x, y, T), [True, False])
-    assert not arm_flags(GalacticPotential(spiral=False), x, y, T).any()
+def test_arm_flags_follow_the_gas_not_the_potential():
+    """Gas in a ring whose surface density rises as 1 + 0.5 cos(4 (phi - phi_arm)): the arm
+    half is within 22.5 deg of an arm (phi_arm + k 90 deg), whatever the potential; a heavy
+    cloud in the interarm gap stays interarm; no arms, no arm flags."""
+    rng = np.random.default_rng(3)
+    n, phi_arm = 200000, 0.3
+    phi = rng.uniform(-math.pi, math.pi, 4 * n)
+    keep = rng.uniform(0, 1.5, phi.size) < 1 + 0.5 * np.cos(4 * (phi - phi_arm))
+    phi = phi[keep][:n]
+    r = rng.uniform(7.0, 8.0, phi.size)
+    gx, gy, m = r * np.cos(phi), r * np.sin(phi), np.ones(phi.size)
+    gap = phi_arm + math.pi / 4  # between two arms
+    gx = np.r_[gx, 7.5 * math.cos(gap)]
+    gy = np.r_[gy, 7.5 * math.sin(gap)]
+    m = np.r_[m, 500.0]  # a dense interarm cloud: 500 times a particle
+    az = phi_arm + np.array([0.0, math.pi / 2, 0.3, math.pi / 4, 0.5, -1.2])
+    x, y = 7.5 * np.cos(az), 7.5 * np.sin(az)
+    expected = np.cos(4 * (az - phi_arm)) > 0  # [T, T, T (17 deg), F, F (29 deg), ...]
+    np.testing.assert_array_equal(arm_flags(4, gx, gy, m, x, y), expected)
+    assert expected.any() and not expected.all()
+    assert not arm_flags(None, gx, gy, m, x, y).any()
 
 
 def test_disk_mass_factor_scales_masses_not_sigma():

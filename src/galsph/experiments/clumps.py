@@ -40,9 +40,14 @@ Choices (the thesis leaves them open, or says them in passing)
   0 for a single particle, NaN for none.
 - alpha_virial = 5 sigma^2 r / (G M) (eq 6.1) with M = mass_gas and r = r_34 for CF1 (the
   thesis's CF1 radius), r_eff for CF2 (its CF2 radius); attribute `alpha_radius` names it.
-- arm: True where the spiral potential at the clump centre (z = 0, the snapshot's time) is below
-  its azimuthal mean at the centre's radius (360 azimuths), i.e. the centre lies in the
-  potential trough half of the arm spacing. The potential is the snapshot's
+- arm: True where the clump centre lies in the gas's arm half of the arm spacing: the N-fold
+  Fourier component (N the spiral's number of arms) of the gas mass on the centre's ring
+  (radius +- ARM_RING_HALF_WIDTH, every particle of the snapshot) is positive at the centre's
+  azimuth. The thesis does not say how it told arm from interarm clouds; the gas, not the
+  potential, places the arms: the shock lies upstream of the potential minimum, and the
+  potential's trough half (the definition used before) called all 20 clouds of the 50 K arm
+  section interarm. One cloud adds little to the N-fold mode of a whole ring, so a dense
+  interarm cloud stays interarm. N comes from the snapshot's potential
   (`pattern.snapshot_potential`: its `config` YAML, else the thesis potential); without a
   spiral every clump is interarm (False).
 """
@@ -64,9 +69,9 @@ METHODS = ("cf1", "cf2")
 DEFAULT_THRESHOLD = {"cf1": 100.0, "cf2": 1e-3}
 THRESHOLD_UNITS = {"cf1": "Msun", "cf2": "g cm-2"}
 ALPHA_RADIUS = {"cf1": "r_34_pc", "cf2": "r_eff_pc"}
-ARM_AZIMUTHS = 360
-ARM_DEFINITION = ("spiral potential at the clump centre (z = 0, snapshot time) below its "
-                  "azimuthal mean at that radius")
+ARM_RING_HALF_WIDTH = 0.1  # kpc: the ring of the arm flag, 200 pc wide as Fig 6.5's
+ARM_DEFINITION = ("the N-fold Fourier component (N arms) of the gas mass on the clump "
+                  "centre's ring (+- 100 pc) positive at its azimuth")
 TIME_ATOL = 1e-6  # Myr
 # what cloud_catalogue reads: from the H2 dataset, and from the disk snapshot
 H2_KIND = "an H2 post-processing result (galsph h2)"
@@ -205,21 +210,28 @@ def virial_parameter(sigma_kms, r_pc, mass_msun):
     return np.where(mass_msun > 0, out, np.nan)
 
 
-def arm_flags(potential, x, y, t_myr):
-    """True where the spiral potential at (x, y, 0) and t is below its azimuthal mean at that
-    radius (see the module docstring); all False without a spiral."""
+def arm_flags(n_arms, gas_x, gas_y, gas_mass, x, y, half_width=ARM_RING_HALF_WIDTH):
+    """True where (x, y) lies in the arm half of the gas (see the module docstring): the
+    n_arms-fold Fourier component of the gas mass (particles at gas_x, gas_y, kpc) on the ring
+    |R - R(x, y)| < half_width is positive at the azimuth of (x, y); all False without arms
+    (n_arms None)."""
     x = np.asarray(x, dtype=np.float64)
     y = np.asarray(y, dtype=np.float64)
-    spiral = potential.spiral
-    if spiral is None or x.size == 0:
+    if n_arms is None or x.size == 0:
         return np.zeros(x.shape, dtype=bool)
+    radius = np.hypot(gas_x, gas_y)
+    order = np.argsort(radius, kind="stable")
+    radius = radius[order]
+    angle = n_arms * np.arctan2(gas_y, gas_x)[order]
+    mass = np.asarray(gas_mass, dtype=np.float64)[order]
+    cum_cos = np.concatenate([[0.0], np.cumsum(mass * np.cos(angle))])
+    cum_sin = np.concatenate([[0.0], np.cumsum(mass * np.sin(angle))])
     r = np.hypot(x, y)
-    phi = spiral.phi(x, y, np.zeros_like(x), t_myr)
-    az = 2.0 * np.pi * (np.arange(ARM_AZIMUTHS) + 0.5) / ARM_AZIMUTHS
-    rx = (r[:, None] * np.cos(az)[None, :]).ravel()
-    ry = (r[:, None] * np.sin(az)[None, :]).ravel()
-    ring = spiral.phi(rx, ry, np.zeros_like(rx), t_myr).reshape(r.size, ARM_AZIMUTHS)
-    return np.asarray(phi < ring.mean(axis=1)) & np.isfinite(phi)
+    lo = np.searchsorted(radius, r - half_width, side="left")
+    hi = np.searchsorted(radius, r + half_width, side="right")
+    a, b = cum_cos[hi] - cum_cos[lo], cum_sin[hi] - cum_sin[lo]
+    at = n_arms * np.arctan2(y, x)
+    return (a * np.cos(at) + b * np.sin(at)) > 0
 
 
 def cloud_catalogue(h2, snapshot, method, time_myr=None, extent=(-10.0, 10.0, -10.0, 10.0),
@@ -291,8 +303,9 @@ def cloud_catalogue(h2, snapshot, method, time_myr=None, extent=(-10.0, 10.0, -1
                                           fr["mass"][idx])
     r_alpha = r_34 if method == "cf1" else table["r_eff_pc"].values
     alpha = virial_parameter(sigma, r_alpha, mass_gas)
-    arm = arm_flags(snapshot_potential(snap), table["x_centre_kpc"].values,
-                    table["y_centre_kpc"].values, fr["time"])
+    spiral = snapshot_potential(snap).spiral
+    arm = arm_flags(spiral.n_arms if spiral is not None else None, fr["x"], fr["y"],
+                    fr["mass"], table["x_centre_kpc"].values, table["y_centre_kpc"].values)
 
     def var(values, unit, long_name):
         return ("clump", np.asarray(values), {"units": unit, "long_name": long_name})
