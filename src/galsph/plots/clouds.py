@@ -523,13 +523,14 @@ def zoom_convergence(global_cat, zooms, out, extent, min_particles=30, cost_expo
     table = pd.DataFrame(rows)[CONVERGENCE_COLUMNS]
     m = table["particle_mass_msun"].to_numpy(float)
     plt = _plt()
-    fig, axes = plt.subplots(1, 5, figsize=(17, 3.6), layout="constrained")
+    fig, axes = plt.subplots(1, 5, figsize=(17, 3.6), layout="constrained", sharex=True)
     thesis_n = THESIS_SECTION_CLOUDS[phase]
     axes[0].plot(m, table["clouds_over_cut"], "o-", label="ours")
     axes[0].plot([THESIS_PARTICLE_MSUN], [thesis_n], "r*", ms=10, label="thesis")
     axes[0].set(ylabel=f"CF1 clouds > {min_particles} particles")
-    axes[1].plot(m, table["largest_cloud_h2_msun"], "o-", label="largest cloud")
-    axes[1].plot(m, table["h2_in_clouds_msun"], "s--", label="H2 in the clouds")
+    some = table["clouds_over_cut"].to_numpy() > 0  # no clouds: nothing on the log axis
+    axes[1].plot(m[some], table["largest_cloud_h2_msun"][some], "o-", label="largest cloud")
+    axes[1].plot(m[some], table["h2_in_clouds_msun"][some], "s--", label="H2 in the clouds")
     axes[1].set(ylabel=r"H$_2$ mass [M$_\odot$]", yscale="log")
     axes[2].plot(m, table["bound_fraction"], "o-")
     axes[2].set(ylabel=r"bound fraction ($\alpha_G$ < 1)", ylim=(0, 1))
@@ -543,10 +544,10 @@ def zoom_convergence(global_cat, zooms, out, extent, min_particles=30, cost_expo
     axes[4].plot(m, table["global_wall_s_extrapolated"], "s--",
                  label=f"global run (N$^{{{cost_exponent:g}}}$)")
     axes[4].set(ylabel="wall time over the zoom [s]", yscale="log")
+    axes[0].set(xscale="log", xlim=(1.5 * m.max(), m.min() / 1.5))  # shared, lighter right
     for ax in axes:
-        ax.set(xscale="log", xlabel=r"particle mass [M$_\odot$]")
+        ax.set(xlabel=r"particle mass [M$_\odot$]")
         ax.axvline(THESIS_PARTICLE_MSUN, color="r", lw=0.8, alpha=0.5)
-        ax.invert_xaxis()
         if ax.get_legend_handles_labels()[0]:
             ax.legend(fontsize=7)
     t = float(global_cat.attrs.get("time_myr", np.nan))
@@ -564,7 +565,7 @@ def zoom_convergence(global_cat, zooms, out, extent, min_particles=30, cost_expo
         numbers.append(("zoom convergence", f"{column}: converged from particle mass", "", "",
                         mass, len(rows), "Msun", f"rule: {rule} (NaN: not converged at "
                         f"{m[-1]:.3g} Msun); value at the lightest: "
-                        f"{table[column].iloc[-1]:.4g} {units}"))
+                        f"{table[column].iloc[-1]:.4g}{'' if units == '1' else ' ' + units}"))
     description = (
         f"The clouds of one section against particle mass: the {phase} run "
         f"{rows[0]['run']} (K = 1) and its zooms (K = "
