@@ -118,6 +118,8 @@ disk:
 # is the arm's densest 300 pc cell at R = 6.5-8.5 kpc (415 particles at 2e5).
 # T50-section: the 1.2 x 1.2 kpc section of Fig 6.8 split 15 ways (167 Msun, the thesis's
 # particle mass) from 80 to 100 Myr, about a minute: Fig 6.8's clouds (clumps.section_runs).
+# two-phase-section: the same section of the two-phase run (1e5 particles of 1e4 Msun) split
+# 60 ways (167 Msun), 80 to 100 Myr, about 80 s: Fig 6.7's clouds.
 # convergence: that section again at K = 8, 27 and 64 (312, 93 and 39 Msun; zooms
 # T50-section-K8 ...), about 4 minutes with their H2 and catalogues: its clouds against
 # particle mass (results/figures/zoom_convergence.png).
@@ -128,6 +130,8 @@ zoom:
        size: 0.3, factor: 80}
     - {name: T50-section, run: T50, time: 100, start: 80, centre: [-7.2, -2.3], size: 1.2,
        factor: 15}
+    - {name: two-phase-section, run: two-phase, time: 100, start: 80, centre: [-7.2, -2.3],
+       size: 1.2, factor: 60}
   fig7_3: fig7.3
   convergence: {of: T50-section, factors: [8, 27, 64]}
 # Thesis Chapter 3 (Table 3.1, Figs 3.1-3.16) at 1e4 particles per run (the thesis: 2e5, and
@@ -151,7 +155,8 @@ h2:
   threads: 2
   model: {recombination_efficiency: 0.3, zeta_cr: 6.0e-18, zeta_diss0: 4.17e-11, dust: true,
           column: scale-height, column_time: previous, substeps: 1}
-  runs: [T10, T50, T100, T1000, T10000, two-phase, N2-T100, N2-T10000, T50-section]
+  runs: [T10, T50, T100, T1000, T10000, two-phase, N2-T100, N2-T10000, T50-section,
+         two-phase-section]
   sweeps:
     - {name: mass-photo, run: T50, disk_mass_factor: [0.1, 1, 10],
        photodissociation_factor: [0.1, 1, 10]}
@@ -206,9 +211,9 @@ clumps:
   min_particles: 30
   two_phase_run: two-phase
   single_run: T50
-  # Fig 6.8 from the zoom T50-section, at the thesis's 167 Msun per particle (Fig 6.7 stays on
-  # the global two-phase run: its zoom, 60 ways from 1e4 Msun, would not fit the hour)
-  section_runs: {single: T50-section}
+  # Figs 6.7 and 6.8 from the zooms two-phase-section and T50-section, at the thesis's
+  # 167 Msun per particle
+  section_runs: {two: two-phase-section, single: T50-section}
   time: 100
   late_time: 200
   section: [-7.8, -6.6, -2.9, -1.7]
