@@ -313,6 +313,9 @@ def section_figure(cat, frame, out, extent, min_particles=30, two_phase=True, fi
          "", len(in_section) - n_arm, len(in_section), "1", "arm flag of the catalogue"),
         (figure, f"{run_kind}: largest H2 column in the section", "5e-3 - 1e-2 (arm clouds)",
          "", float(sig2.max()), int(sig2.size), "g cm-2", "Section 6.2.3"),
+        (figure, f"{run_kind}: particle mass in the section", round(THESIS_PARTICLE_MSUN, 1),
+         "", float(cat.attrs.get("particle_mass_msun", np.nan)), int(box.sum()), "Msun",
+         "median; the thesis's: 5000 Msun / 30 particles (Section 6.2.1)"),
     ]
     description = (
         f"Reproduces thesis Fig {figure}: CF1 clumps of a 1.2 x 1.2 kpc section ("
@@ -321,7 +324,8 @@ def section_figure(cat, frame, out, extent, min_particles=30, two_phase=True, fi
         f"{catalogue_run(cat)} at {frame['t']:g} Myr: left, the {what} in dark blue and the "
         f"members of each clump of > {min_particles} particles in colours; right, the column "
         f"density (grey) with H2 in red (galsph.plots.ch5.draw_h2_map). {_fmt_n(cat)} "
-        "particles (thesis: 6e6 two-phase, 4e6 at 50 K).")
+        f"particles, of {float(cat.attrs.get('particle_mass_msun', np.nan)):.3g} Msun in the "
+        f"section (thesis: 6e6 two-phase, 4e6 at 50 K, {THESIS_PARTICLE_MSUN:.0f} Msun).")
     _save(fig, out, f"thesis Fig {figure}", description)
     _write_csv(table, Path(out).with_suffix(".csv"))
     _write_numbers(rows, out)
