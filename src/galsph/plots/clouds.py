@@ -742,8 +742,14 @@ def clumps_summary(catalogues, out, spectra=None, lv=None, two_phase_run="two-ph
             sel = res[inside(res, quarter)]
             fit = fit_mass_radius(sel["r_eff_pc"], MASS_FRACTION * sel["mass_h2"])
             radius = "r_eff"
+        extent = [float(v) for v in np.ravel(c.attrs.get("extent", quarter))]
+        where = ("the quarter" if not (len(extent) == 4 and quarter[0] <= extent[0]
+                                       and extent[1] <= quarter[1] and quarter[2] <= extent[2]
+                                       and extent[3] <= quarter[3])
+                 else "the catalogue's extent ({:g} < x < {:g}, {:g} < y < {:g} kpc, within "
+                      "the quarter)".format(*extent))
         row("M ~ r^k: exponent k", 2.0, fit["k"], fit["n"], run, method, t,
-            f"3/4 M_H2 against {radius}, clumps > {min_particles} particles in the quarter")
+            f"3/4 M_H2 against {radius}, clumps > {min_particles} particles in {where}")
         row("implied surface density 3/4 M / (pi r^2)", 8.0, fit["sigma"], fit["n"], run,
             method, t, f"Msun pc-2, geometric mean, {radius}")
         alpha = res["alpha_virial"].values
