@@ -1,5 +1,6 @@
-# The default configuration: the whole reproduction sized for 2 cores, 414 jobs in about 48
-# minutes (see the README).
+# The default configuration: the whole reproduction sized for 2 cores, 427 jobs; 414 took 48
+# minutes before the zooms of Fig 6.7 and the zoom convergence, which add about 7 (see the
+# README).
 profile: default
 # Shock tubes: every table and figure of thesis Chapter 2 (Sections 2.3-2.5) and the studies
 # past it, in about 19 minutes on 2 cores. Every key of a sweep but `name` lists values; the
@@ -119,7 +120,9 @@ disk:
 # T50-section: the 1.2 x 1.2 kpc section of Fig 6.8 split 15 ways (167 Msun, the thesis's
 # particle mass) from 80 to 100 Myr, about a minute: Fig 6.8's clouds (clumps.section_runs).
 # two-phase-section: the same section of the two-phase run (1e5 particles of 1e4 Msun) split
-# 60 ways (167 Msun), 80 to 100 Myr, about 80 s: Fig 6.7's clouds.
+# 60 ways (167 Msun) from 50 to 100 Myr, about 4 minutes: Fig 6.7's clouds. Its cloud count
+# depends on how long the gas has been at the fine mass: 18 from 80 Myr, 50 from 50 Myr, 45
+# from 20 Myr (the thesis: 88; benchmarks/2026-12-21-zoom-clouds).
 # convergence: that section again at K = 8, 27 and 64 (312, 93 and 39 Msun; zooms
 # T50-section-K8 ...), about 4 minutes with their H2 and catalogues: its clouds against
 # particle mass (results/figures/zoom_convergence.png).
@@ -130,7 +133,7 @@ zoom:
        size: 0.3, factor: 80}
     - {name: T50-section, run: T50, time: 100, start: 80, centre: [-7.2, -2.3], size: 1.2,
        factor: 15}
-    - {name: two-phase-section, run: two-phase, time: 100, start: 80, centre: [-7.2, -2.3],
+    - {name: two-phase-section, run: two-phase, time: 100, start: 50, centre: [-7.2, -2.3],
        size: 1.2, factor: 60}
   fig7_3: fig7.3
   convergence: {of: T50-section, factors: [8, 27, 64]}

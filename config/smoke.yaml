@@ -132,7 +132,7 @@ clumps:
   two_phase_run: smoke-two-phase
   single_run: smoke-T50
   # the global run (merged over config.yaml, whose section run is its own zoom)
-  section_runs: {single: smoke-T50}
+  section_runs: {two: smoke-two-phase, single: smoke-T50}
   time: 2
   late_time: 2
   section: [-9.0, -3.0, -6.0, 0.0]

@@ -282,7 +282,7 @@ clumps:
   thresholds: {cf1: 100, cf2: 0.001}
   min_particles: 30
   # Figs 6.7-6.8 from the runs themselves, at the thesis's particle mass
-  section_runs: {single: T50}
+  section_runs: {two: two-phase, single: T50}
   two_phase_run: two-phase
   single_run: T50
   time: 100
