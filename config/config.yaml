@@ -208,6 +208,9 @@ clumps:
     - {run: T50, time: 100, method: cf2}
     - {run: two-phase, time: 200, method: cf1}
     - {run: two-phase, time: 200, method: cf2}
+    # CF2 of the section zooms (their CF1 comes with section_runs below)
+    - {run: two-phase-section, time: 100, method: cf2}
+    - {run: T50-section, time: 100, method: cf2}
   resolution_runs: [conv-T50-n25000, conv-T50-n50000, conv-T50-n100000, T50]
   cell_pc: 5
   thresholds: {cf1: 100, cf2: 0.001}

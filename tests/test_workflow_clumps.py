@@ -25,7 +25,18 @@ def catalogues(config):
                                                                float(c["time"]))]
     items += [(r, "cf1", float(c["time"])) for r in c.get("section_runs", {}).values()]
     items += [(r, m, float(c["time"])) for r in c["resolution_runs"] for m in ("cf1", "cf2")]
+    items += [(r, "cf1", t) for r, t in convergence_zooms(config)]
     return [f"results/clumps/{r}/{m}_t{tm(t)}.nc" for r, m, t in dict.fromkeys(items)]
+
+
+def convergence_zooms(config):
+    """(zoom, time) of the zooms of config zoom.convergence: its zoom and one per factor."""
+    zc = config.get("zoom", {}).get("convergence")
+    if not zc:
+        return []
+    of = next(z for z in config["zoom"]["runs"] if z["name"] == zc["of"])
+    names = [of["name"]] + [f"{of['name']}-K{k}" for k in zc["factors"] if k != of["factor"]]
+    return [(n, float(of["time"])) for n in names]
 
 
 def lv_catalogues(config):
@@ -48,9 +59,15 @@ def test_dry_run_plans_catalogues_and_figures(tmp_path, name):
     jobs = planned(result)
     assert sorted(o for o in jobs["clumps"] if o.endswith(".nc")) == sorted(catalogues(config))
     # two-phase, T50 at 100 Myr and two-phase at 200, cf1/2, the other resolution runs, and
-    # CF1 of the zooms of the section figures
-    assert len(catalogues(config)) == (6 + 2 * (len(config["clumps"]["resolution_runs"]) - 1)
-                                       + len(config["clumps"].get("section_runs", {})))
+    # CF1 of the zooms of the section figures and of the convergence figure
+    c = config["clumps"]
+    zooms = ({*c.get("section_runs", {}).values(), *(n for n, _ in convergence_zooms(config))}
+             - {c["two_phase_run"], c["single_run"]})
+    own = [x for x in c["catalogues"] if x["run"] in (c["two_phase_run"], c["single_run"])]
+    assert len(own) == 6  # the thesis's: cf1/2 of both runs at 100 Myr, of two-phase at 200
+    others = len(c["catalogues"]) - len(own)  # the default's: CF2 of its section zooms
+    assert len(catalogues(config)) == (6 + 2 * (len(c["resolution_runs"]) - 1) + len(zooms)
+                                       + others)
     assert sorted(o for o in jobs["clumps_lv"] if o.endswith(".nc")) == sorted(
         lv_catalogues(config))
     for figure in CLOUD_FIGURES + LV_FIGURES:
@@ -178,7 +195,7 @@ def test_catalogue_and_cloud_figures_run_on_a_synthetic_disk(tmp_path):
                                 "fig6_5_time": 20}}
     config["clumps"].update(catalogues=[{"run": "syn2", "time": 20, "method": "cf2"}],
                             two_phase_run="syn2", single_run="syn1", time=20, late_time=20,
-                            section=[-10, 10, -10, 10], min_particles=1)
+                            section=[-10, 10, -10, 10], min_particles=1, section_runs={})
     config["clumps"]["lv"].update(runs=["syn1"], two_phase_run="syn2", time=20)
     configfile = _write(tmp_path, config, "syn.yaml")
     figures = [f"results/figures/{f}.png" for f in ("fig6_7", "fig6_8", "fig6_9", "fig6_11")]

@@ -87,8 +87,11 @@ def test_one_temperature_reruns_that_disk_and_what_reads_it(smoke_workflow, tmp_
     assert f"disk_{run['name']}" in jobs
     assert [r for r in jobs if r.startswith("disk_")] == [f"disk_{run['name']}"]
     assert not [r for r in jobs if r.startswith(CHAPTERS_1_TO_3)], jobs
-    for rule in ("h2", "h2_variant", "clumps", "clumps_lv"):  # per-run jobs: this run only
-        assert all(f"/{run['name']}/" in p for p in jobs[rule]), (rule, jobs[rule])
+    # per-run jobs: this run and its zooms only (a convergence zoom <zoom>-K<factor> too)
+    mine = [f"/{run['name']}/"] + [f"/{z['name']}" for z in config["zoom"]["runs"]
+                                   if z["run"] == run["name"]]
+    for rule in ("h2", "h2_variant", "clumps", "clumps_lv"):
+        assert all(any(m in p for m in mine) for p in jobs[rule]), (rule, jobs[rule])
     assert "h2_parcel" not in jobs  # the parcel models read no disk
 
 
