@@ -424,7 +424,7 @@ CONVERGENCE_COLUMNS = ["factor", "particle_mass_msun", "n_particles", "clouds_ov
                        "bound_fraction", "spectrum_slope", "spectrum_slope_error",
                        "coarse_mass_fraction", "zoom_wall_s", "global_wall_s",
                        "global_wall_s_extrapolated", "run"]
-# quantity: (column, error column or rule, units)
+# column: (its agreement rule of `_agree`: poisson, mass, binomial or an error column; units)
 CONVERGED_QUANTITIES = {"clouds_over_cut": ("poisson", "1"),
                         "largest_cloud_h2_msun": ("mass", "Msun"),
                         "h2_in_clouds_msun": ("mass", "Msun"),
