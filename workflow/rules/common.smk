@@ -220,6 +220,7 @@ ZOOM_RUNS = {z["name"]: z for z in ZOOM["runs"]}
 if len(ZOOM_RUNS) < len(ZOOM["runs"]):
     raise ValueError("config zoom.runs: two zooms have the same name")
 ZOOM_CONVERGENCE = ZOOM.get("convergence") or {}
+ZOOM_CONVERGENCE_ZOOMS = []  # its zoom and one per factor, lightest particles last
 if ZOOM_CONVERGENCE:
     _of = ZOOM_RUNS.get(ZOOM_CONVERGENCE["of"])
     if _of is None:
@@ -235,6 +236,10 @@ if ZOOM_CONVERGENCE:
                 raise ValueError(f"config zoom.runs {_name}: the name of a zoom of "
                                  "zoom.convergence")
             ZOOM_RUNS[_name] = {**_of, "name": _name, "factor": _k}
+    ZOOM_CONVERGENCE_ZOOMS = sorted({_of["name"], *(f"{_of['name']}-K{k}" for k in
+                                                    ZOOM_CONVERGENCE["factors"]
+                                                    if k != _of["factor"])},
+                                    key=lambda n: ZOOM_RUNS[n]["factor"])
 for _zoom in ZOOM_RUNS.values():
     if _zoom["name"] in DISK_RUNS:
         raise ValueError(f"config zoom.runs {_zoom['name']}: also the name of a disk run")
@@ -304,19 +309,11 @@ def zoom_convergence_on():
     return bool(ZOOM_CONVERGENCE) and clump_run_ok(ZOOM_CONVERGENCE["of"])
 
 
-def zoom_convergence_zooms():
-    """The zooms of the convergence figure (zoom.convergence.of and one per factor), lightest
-    particles last."""
-    of = ZOOM_RUNS[ZOOM_CONVERGENCE["of"]]
-    names = [n for n, z in ZOOM_RUNS.items() if n == of["name"] or n.startswith(
-        f"{of['name']}-K") and z["factor"] in ZOOM_CONVERGENCE["factors"]]
-    return sorted(names, key=lambda n: ZOOM_RUNS[n]["factor"])
-
-
 def zoom_section_extent(zoom):
     """(xmin, xmax, ymin, ymax) kpc of a zoom's section (its snapshot frame)."""
     (cx, cy), half = zoom["centre"], 0.5 * zoom["size"]
     return [cx - half, cx + half, cy - half, cy + half]
+
 
 def disk_targets():
     """The last snapshot of every configured disk run."""

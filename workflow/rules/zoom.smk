@@ -76,13 +76,12 @@ if ZOOM.get("fig7_3"):
 
 if zoom_convergence_on():
     _OF = ZOOM_RUNS[ZOOM_CONVERGENCE["of"]]
-    _CONVERGENCE_ZOOMS = zoom_convergence_zooms()
 
     rule zoom_convergence:
         input:
             global_catalogue=clump_path(_OF["run"], "cf1", _OF["time"]),
-            zooms=[clump_path(n, "cf1", _OF["time"]) for n in _CONVERGENCE_ZOOMS],
-            reports=[f"results/disk/{n}/zoom_report.csv" for n in _CONVERGENCE_ZOOMS],
+            zooms=[clump_path(n, "cf1", _OF["time"]) for n in ZOOM_CONVERGENCE_ZOOMS],
+            reports=[f"results/disk/{n}/zoom_report.csv" for n in ZOOM_CONVERGENCE_ZOOMS],
         output:
             png="results/figures/zoom_convergence.png",
             csv="results/figures/zoom_convergence.csv",
