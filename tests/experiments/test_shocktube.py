@@ -3,7 +3,8 @@ import numpy as np
 import pytest
 
 from galsph.errors import InputError
-from galsph.experiments.shocktube import isothermal_shock_speed, run_shocktube
+from galsph.experiments.shocktube import (isothermal_shock_speed, run_shocktube,
+                                         run_shocktube_history)
 
 
 @pytest.mark.parametrize("signal_speed", ["monaghan1989", "phantom"])
@@ -21,6 +22,23 @@ def test_isothermal_plateau_matches_jump_conditions(signal_speed):
     upstream = (ds.x.values < -1.5) & (ds.boundary.values == 0)
     assert ds.rho.values[upstream].mean() == pytest.approx(1.0, rel=0.01)
     assert ds.vx.values[upstream].mean() == pytest.approx(1.0, rel=0.01)
+
+
+def test_variable_alpha_stays_below_the_compression_bound_only_with_wake_up():
+    """aSPH at Mach 40 (v0 = 20, offset lattice, to 4/v0). Under compression alone
+    -div v = d ln rho / dt, so eq 2.12 without its decay lets alpha reach at most
+    alpha* + ln(rho1/rho0) = 0.1 + ln(402) = 6.1 (eq 2.19). Without the block-step wake-up a
+    particle asleep in a long step meets the shock and integrates its source over the whole
+    step: alpha 10.4, the old Fig 2.5 failure. With it the peak is global stepping's, 3.3."""
+    v0 = 20.0
+    bound = 0.1 + 2.0 * np.log(v0 + isothermal_shock_speed(v0))
+    peaks = {}
+    for wake_up in (True, False):
+        _, hist = run_shocktube_history("asph", "offset", "isothermal", v0, 4, 4.0 / v0,
+                                        samples=20, half_length="auto", wake_up=wake_up)
+        peaks[wake_up] = hist.alpha_max.values.max()
+    assert bound == pytest.approx(6.1, abs=0.05)
+    assert 2.0 < peaks[True] < bound < peaks[False]
 
 
 def test_snapshot_schema():
