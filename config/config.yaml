@@ -54,6 +54,10 @@ shocktube:
     - {name: speed-mach20, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
        eos: [isothermal], v0: [10], resolution: [4, 5, 6], t_end: [0.25],
        integrator: [rk2, leapfrog], half_length: [auto]}
+    # where each code fails (results/figures/ch2_failure_map.png): Mach 80 beside the Table 2.4
+    # runs (Mach 2-40), resolution 4 only in the hour; config/thesis.yaml maps resolutions 4-12
+    - {name: failure-map, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
+       eos: [isothermal], v0: [40], resolution: [4], t_end_v0: [4], half_length: [auto]}
     - {name: courant, scheme: [sph], lattice: [unaligned], eos: [isothermal], v0: [10],
        resolution: [4], t_end: [0.25], integrator: [rk2, leapfrog],
        courant: [0.3, 0.6, 1.2, 2.4, 4.8], force_factor: [0.25, 1000]}

@@ -526,9 +526,15 @@ extras:
   - id: ch2_source_term
     output: results/figures/ch2_source_term.png
     description: "Chapter 2: shock density and width against the alpha source-term factor (Table 2.2 runs)"
+  - id: ch2_failure_map
+    output: results/figures/ch2_failure_map.png
+    description: "Chapter 2: where each code fails (guard, shock density, penetration) against Mach number and resolution"
   - id: penetration_calibration
     output: results/tables/penetration_calibration.csv
     description: "Chapter 2: free-streaming layer counts of our penetration measure against the thesis's 9 and 18"
+  - id: penetration_calibration_spacing
+    output: results/tables/penetration_calibration_spacing.csv
+    description: "Chapter 2: the x-layer spacings (layers per unit length, per lattice phase) whose free streaming gives the thesis's 9 and 18 layers"
   - id: ch3_convergence
     output: results/figures/ch3_convergence.png
     description: "Chapter 3: velocity-dispersion slope against particle number and time"

@@ -57,6 +57,14 @@ shocktube:
       alpha: [0, 1]
       epsilon: [0.0, 0.2, 0.4, 0.6, 0.8, 1.0]
       half_length: [auto]
+    - name: failure-map  # where each code fails: Mach 2-80 against resolutions 4-12
+      scheme: [sph, xsph, asph, axsph]
+      lattice: [unaligned]
+      eos: [isothermal]
+      v0: [1, 5, 10, 20, 40]
+      resolution: [4, 6, 8, 10, 12]
+      t_end_v0: [4]
+      half_length: [auto]
     - name: mach-scan  # penetration beyond the thesis's Mach 40, up to v0 = 40 (Mach 80)
       scheme: [sph, xsph, asph, axsph]
       lattice: [offset]

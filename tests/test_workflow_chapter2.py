@@ -11,7 +11,7 @@ from galsph.io import read_csv, read_dataset
 TABLES = ["table2_1", "table2_2", "table2_3", "table2_4"]
 FIGURES = ["fig2_1", "fig2_2", "fig2_3", "fig2_4", "fig2_5", "fig2_6", "fig2_7", "fig2_8",
            "fig2_10", "ch2_speed_accuracy_mach2", "ch2_penetration_mach", "ch2_courant",
-           "ch2_source_term"]  # smoke.yaml has no sweeps for Figs 2.9, 2.11 and Mach 20
+           "ch2_source_term", "ch2_failure_map"]  # smoke.yaml: no Figs 2.9, 2.11, Mach 20
 VOLATILE = {"created", "wall_time_s", "cpu_time_s"}
 
 
@@ -27,6 +27,10 @@ def test_every_product_with_its_csvs(smoke_workflow):
     cal = read_csv(smoke_workflow / "results/tables/penetration_calibration.csv")
     engine = cal[cal.source == "engine"].iloc[0]
     assert (engine.ours_t2, engine.ours_t4) == (8, 16)  # free streaming at resolution 4
+    spacing = read_csv(smoke_workflow / "results/tables/penetration_calibration_spacing.csv")
+    assert not spacing.holds_for_8.any()
+    fails = read_csv(smoke_workflow / "results/figures/ch2_failure_map.csv")
+    assert set(fails.v0) == {1.0, 5.0}  # the failure-map sweep and the Table 2.4 run
 
 
 def test_table_equals_the_direct_call(smoke_workflow):

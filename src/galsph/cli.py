@@ -275,7 +275,7 @@ def _add_chapter2(subparsers):
         description="Build one table (CSV) or figure (PNG, with the CSV of what it plots beside "
         "it) of thesis Chapter 2 from the snapshots and histories of `galsph shocktube` runs. "
         "Tables: " + ", ".join(_CH2_TABLES) + "; figures: fig2_1 ... fig2_11, "
-        "ch2_speed_accuracy, ch2_penetration_mach, ch2_courant, ch2_source_term.",
+        "ch2_speed_accuracy, ch2_penetration_mach, ch2_courant, ch2_source_term, ch2_failure_map.",
     )
     p.add_argument("product", metavar="PRODUCT", help="table or figure name")
     p.add_argument("--out", required=True, metavar="FILE",
@@ -313,7 +313,8 @@ def _run_chapter2(args):
     try:
         if args.product in tables:
             if args.product == "penetration_calibration":
-                frames = {"": chapter2.free_streaming_calibration(histories, args.resolution)}
+                frames = {"": chapter2.free_streaming_calibration(histories, args.resolution),
+                          "spacing": chapter2.consistent_layer_spacing()}
             else:
                 table, cells = chapter2.penetration_table(
                     args.product.replace("_", "."), histories)

@@ -4,7 +4,8 @@ import pytest
 
 from galsph.analysis.penetration import (crossed_fraction, layer_depth, penetrated_layers,
                                          penetration_count, penetration_distance)
-from galsph.experiments.chapter2 import free_streaming_calibration, free_streaming_layers
+from galsph.experiments.chapter2 import (consistent_layer_spacing, free_streaming_calibration,
+                                        free_streaming_layers)
 from galsph.experiments.shocktube import run_shocktube_history, shocktube_lattice
 
 
@@ -54,6 +55,25 @@ def test_no_definition_reproduces_the_thesis_9_and_18():
     ours = cal[cal.definition == "majority past x = 0 (ours)"]
     assert set(ours.ours_t2) == {16} and set(ours.ours_t4) == {32}
     assert not ((cal.ours_t2 == 9) & (cal.ours_t4 == 18)).any()
+
+
+def test_the_thesis_9_and_18_need_a_lattice_of_4_25_to_4_75_layers_per_unit_length():
+    """Settling Section 2.4.1: rigid layers give ceil(v0 t / s - phi) whole layers past x = 0,
+    so 9 at 2/v0 and 18 at 4/v0 need 4.25 < 1/s < 4.75 layers per unit length in x, whatever
+    the phase phi: not the stated 8 (and not 4 either). Our own 16 and 32 need 1/s near 8."""
+    thesis = consistent_layer_spacing()
+    every = thesis[thesis.phase.isna()].iloc[0]
+    assert every.layers_per_length_lo == pytest.approx(4.25)
+    assert every.layers_per_length_hi == pytest.approx(4.75, abs=0.01)
+    assert not thesis.holds_for_8.any() and not thesis.holds_for_4.any()
+    half = thesis[thesis.phase == 0.5].iloc[0]  # our lattices' phase
+    assert (half.layers_per_length_lo, half.layers_per_length_hi) == pytest.approx((4.375, 4.625))
+    ours = consistent_layer_spacing({2: 16, 4: 32})
+    assert ours.holds_for_8.all()
+    for n in np.linspace(4.26, 4.74, 13):  # inside the interval, some phase gives 9 and 18
+        phi = [p for p in np.linspace(0, 0.999, 1000)
+               if all(np.ceil(d * n - p) == k for d, k in ((2, 9), (4, 18)))]
+        assert phi
 
 
 def test_engine_streams_freely_without_pressure_and_viscosity():

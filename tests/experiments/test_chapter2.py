@@ -110,3 +110,45 @@ def test_courant_limits_and_sampling_respect_the_guard():
     limits = ch2.courant_limits(study).iloc[0]
     assert limits.first_guard_courant == 3.0 and limits.largest_stable_courant == 1.0
     assert limits.margin_over_default == pytest.approx(1.0 / 0.3)
+
+
+def _history(scheme, v0, res, layers, rho_ratio, status="completed"):
+    """A synthetic history whose last sample has `layers` whole layers past x = 0 in one
+    stream and a shock density `rho_ratio` times eq 2.19's."""
+    import xarray as xr
+
+    from galsph.analysis.shocks import shock_state
+
+    n_depth = 40
+    frac = np.zeros((2, 2, n_depth))
+    frac[1, 0, :layers] = 1.0
+    t_end = 4.0 / v0
+    attrs = {"scheme": scheme, "lattice": "unaligned", "eos": "isothermal", "v0": v0,
+             "resolution": res, "t_end": t_end, "status": status, "cpu_time_s": 1.0,
+             "wall_time_s": 1.0, "particle_updates": 10, "n_particles": 100}
+    if status == "guard":
+        attrs["guard_time"] = 0.5 * t_end
+    times = [0.0, t_end] if status == "completed" else [0.0, 0.5 * t_end]
+    rho = rho_ratio * shock_state("isothermal", v0)["rho1"]
+    return xr.Dataset({"crossed_fraction": (("time", "stream", "depth"), frac),
+                       "rho_shock": ("time", [1.0, rho])}, coords={"time": times}, attrs=attrs)
+
+
+def test_failure_map_marks_each_criterion():
+    """A run fails on a guard, on a shock density off eq 2.19 by more than x2 either way, or on
+    more than a quarter of the free-streaming layers (16 at resolution 4, t = 4/v0) through;
+    a duplicate cell from another sweep is dropped."""
+    hists = [_history("sph", 1.0, 4, 0, 0.97), _history("sph", 5.0, 4, 4, 1.9),
+             _history("sph", 10.0, 4, 5, 1.0), _history("sph", 20.0, 4, 0, 0.45),
+             _history("sph", 40.0, 4, 0, 28.0), _history("axsph", 20.0, 4, 0, 1.0, "guard"),
+             _history("sph", 1.0, 4, 9, 0.1)]
+    df = ch2.failure_map(hists)
+    got = dict(zip(zip(df.scheme, df.v0), df.fails))
+    assert got == {("sph", 1.0): "", ("sph", 5.0): "", ("sph", 10.0): "penetration",
+                   ("sph", 20.0): "density", ("sph", 40.0): "density", ("axsph", 20.0): "guard"}
+    assert df.free_streaming_layers.unique().tolist() == [16]
+    regions = ch2.failure_regions(df).set_index("scheme")
+    assert regions.loc["sph", "first_failing_mach"] == 20.0
+    assert regions.loc["axsph", "first_failing_mach_res4"] == 40.0
+    with pytest.raises(ch2.InputError, match="failure map"):
+        ch2.failure_map(hists, t_end_v0=2.0)

@@ -155,6 +155,7 @@ CH2_PRODUCTS = {
     "ch2_courant": ("figures", "ch2_courant", ["courant"], [],
                     f"--window {CH2['speed_window_mach20']}"),
     "ch2_source_term": ("figures", "ch2_source_term", ["table2.2"], [], ""),
+    "ch2_failure_map": ("figures", "ch2_failure_map", ["failure-map"], ["table2.4"], ""),
 }
 
 

@@ -2,6 +2,7 @@
 
 results/tables/table2_<N>.csv (+ _cells.csv)   Tables 2.1-2.4, ours beside the thesis's per cell
 results/tables/penetration_calibration.csv     free-streaming layer counts vs the thesis's 9, 18
+                 (+ _spacing.csv)              the x-layer spacings that would give 9 and 18
 results/figures/fig2_<N>.png (+ .csv, _numbers.csv)   Figs 2.1-2.11: what is plotted, and the
                                                numbers the thesis quotes beside ours
 results/figures/ch2_*.png (+ .csv, _numbers.csv)      speed against accuracy (Mach 2, 20),
@@ -42,7 +43,8 @@ rule chapter2_calibration:
     input:
         histories=lambda wc: ch2_runs(wc, "history"),
     output:
-        "results/tables/{product}.csv",
+        table="results/tables/{product}.csv",
+        spacing="results/tables/{product}_spacing.csv",
     log:
         "logs/chapter2/{product}.log",
     benchmark:
@@ -59,7 +61,7 @@ rule chapter2_calibration:
         "../envs/galsph.yaml"
     shell:
         "galsph chapter2 {params.command} --histories {input.histories}"
-        " --out {output} > {log} 2>&1"
+        " --out {output.table} > {log} 2>&1"
 
 
 rule chapter2_figure:

@@ -244,6 +244,36 @@ def _kinematic_counts(lattice, resolution, v0t, offset_in_x=False):
     return counts
 
 
+def consistent_layer_spacing(counts=THESIS_FREE_STREAMING, phases=np.linspace(0.0, 1.0, 401)):
+    """Which lattices can give free-streaming `counts` ({v0 t: layers}, the thesis's 9 and 18)?
+
+    A stream's layers start at -(k + phi) s (k = 0, 1, ...; our lattices have phi = 1/2) and move
+    rigidly, so every whole-layer count (a majority, any or every particle past x = 0) is the
+    number of k with (k + phi) s < v0 t, ceil(v0 t / s - phi).  For count n at displacement D that
+    holds for (n - 1 + phi) / D < 1/s <= (n + phi) / D.  One row per phase phi (the last row: any
+    phase) with the open interval of layers per unit length 1/s that gives every count.
+    """
+    rows = []
+    for phi in phases[:-1]:
+        lo = max((n - 1 + phi) / d for d, n in counts.items())
+        hi = min((n + phi) / d for d, n in counts.items())
+        if lo < hi:
+            rows.append({"phase": float(phi), "layers_per_length_lo": lo,
+                         "layers_per_length_hi": hi})
+    table = pd.DataFrame(rows)
+    if table.empty:
+        raise InputError(f"no lattice spacing gives the counts {counts}")
+    table = pd.concat([table[np.isin(table.phase, (0.0, 0.25, 0.5, 0.75))], pd.DataFrame(
+        [{"phase": np.nan, "layers_per_length_lo": table.layers_per_length_lo.min(),
+          "layers_per_length_hi": table.layers_per_length_hi.max()}])], ignore_index=True)
+    table["spacing_lo"] = 1.0 / table.layers_per_length_hi
+    table["spacing_hi"] = 1.0 / table.layers_per_length_lo
+    for n in (4, THESIS_RESOLUTION):
+        table[f"holds_for_{n}"] = ((table.layers_per_length_lo < n)
+                                   & (n <= table.layers_per_length_hi))
+    return table
+
+
 def free_streaming_calibration(histories=(), resolution=THESIS_RESOLUTION):
     """Layers crossed with no pressure and no viscosity at t = 2/v0 and 4/v0, against the
     thesis's 9 and 18 (Section 2.4.1), for each layer definition and lattice construction.
@@ -506,3 +536,69 @@ def source_term_study(histories):
         lambda f: THESIS_SOURCE_DENSITY.get(int(f), np.nan) if f == int(f) else np.nan)
     df["thesis_alpha_ratio"] = df["source_factor"]
     return df
+
+
+# --- where each method fails (beyond the thesis) ------------------------------------------------
+
+# A run fails where the engine's guard stopped it, where its shock density (the mean density
+# inside the analytic shocked region, eqs 2.19-2.20) is off the analytic one by more than this
+# factor either way, or where more than this fraction of the free-streaming layers has crossed
+# x = 0 at its end (the shock did not stop the streams).
+FAILURE_DENSITY_FACTOR = 2.0
+FAILURE_PENETRATION = 0.25
+
+
+def failure_map(histories, lattice="unaligned", t_end_v0=4.0):
+    """One row per isothermal `lattice` run to t = `t_end_v0`/v0 (scheme, Mach number,
+    resolution; a second run of the same cell, from another sweep, is left out): whether it
+    completed, its cost (CPU s, particle updates), its shock density over the analytic rho1,
+    its layers past x = 0 as a fraction of free streaming, and `fails`: the criteria it fails
+    ('guard', 'density', 'penetration'; '' where it passes)."""
+    rows = []
+    for h in histories:
+        a = h.attrs
+        if a["lattice"] != lattice or a["eos"] != "isothermal" or a.get("pressure_free"):
+            continue
+        t_v0 = a["t_end"] * a["v0"]
+        if abs(t_v0 - t_end_v0) > 1e-6:
+            continue
+        guard = a.get("status") == "guard"
+        i = sample_at(h, a["t_end"])
+        layers = penetration_count(h.crossed_fraction.values[i]) if i is not None else np.nan
+        rho = float(h.rho_shock.values[i]) if i is not None else np.nan
+        ratio = rho / shock_state("isothermal", a["v0"])["rho1"]
+        free = free_streaming_layers(a["resolution"], t_v0)
+        fails = []
+        if guard:
+            fails.append("guard")
+        if not guard and not (1.0 / FAILURE_DENSITY_FACTOR <= ratio <= FAILURE_DENSITY_FACTOR):
+            fails.append("density")  # NaN too: no particle inside the analytic shocked layer
+        if not guard and layers / free > FAILURE_PENETRATION:
+            fails.append("penetration")
+        rows.append({"scheme": a["scheme"], "v0": a["v0"], "mach": 2 * a["v0"],
+                     "resolution": a["resolution"], "t_end_v0": t_v0,
+                     "status": a.get("status", ""), "guard_time_v0": (
+                         a["guard_time"] * a["v0"] if guard else np.nan),
+                     "cpu_time_s": a["cpu_time_s"], "wall_time_s": a["wall_time_s"],
+                     "particle_updates": a["particle_updates"], "n_particles": a["n_particles"],
+                     "rho_shock": rho, "rho_shock_over_analytic": ratio, "layers": layers,
+                     "free_streaming_layers": free, "penetration_fraction": layers / free,
+                     "fails": "+".join(fails)})
+    if not rows:
+        raise InputError(f"failure map: no isothermal {lattice}-lattice run to "
+                         f"t = {t_end_v0:g}/v0 among the histories")
+    return (pd.DataFrame(rows).drop_duplicates(["scheme", "v0", "resolution"])
+            .sort_values(["scheme", "mach", "resolution"]).reset_index(drop=True))
+
+
+def failure_regions(df):
+    """Per scheme: the runs that pass and fail, the lowest Mach number at which any run fails
+    and, per resolution, the lowest failing Mach number (NaN: none fails)."""
+    rows = []
+    for scheme, g in df.groupby("scheme"):
+        row = {"scheme": scheme, "runs": len(g), "failing": int((g.fails != "").sum()),
+               "first_failing_mach": g[g.fails != ""].mach.min()}
+        for res, gr in g.groupby("resolution"):
+            row[f"first_failing_mach_res{res}"] = gr[gr.fails != ""].mach.min()
+        rows.append(row)
+    return pd.DataFrame(rows)

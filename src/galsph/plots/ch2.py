@@ -477,12 +477,59 @@ def source_term(snapshots, histories):
     return fig, {"": df, "numbers": df.dropna(subset=["thesis_rho_change"])}
 
 
+def failure_map(snapshots, histories):
+    """Where each method fails: per scheme a grid of Mach number against resolution, coloured
+    by the shock density over the analytic one, each cell labelled with the penetrated fraction
+    of free streaming and the CPU time; failing cells crossed, guard trips marked 'G'."""
+    plt = _plt()
+    from matplotlib.colors import TwoSlopeNorm
+
+    df = ch2.failure_map(histories)
+    machs, resolutions = sorted(df.mach.unique()), sorted(df.resolution.unique())
+    schemes = [s for s in ch2.SCHEMES if s in set(df.scheme)]
+    fig, axes = plt.subplots(1, len(schemes), figsize=(3.6 * len(schemes) + 1.2, 4.2),
+                             sharey=True, squeeze=False)
+    norm = TwoSlopeNorm(0.0, -1.5, 1.5)
+    for ax, scheme in zip(axes[0], schemes):
+        g = df[df.scheme == scheme]
+        grid = np.full((len(resolutions), len(machs)), np.nan)
+        for _, r in g.iterrows():
+            grid[resolutions.index(r.resolution), machs.index(r.mach)] = np.log10(
+                r.rho_shock_over_analytic)
+        im = ax.imshow(grid, origin="lower", cmap="RdBu_r", norm=norm, aspect="auto")
+        for _, r in g.iterrows():
+            i, j = resolutions.index(r.resolution), machs.index(r.mach)
+            if r.status == "guard":
+                ax.text(j, i, "G", ha="center", va="center", fontsize=12, weight="bold")
+                continue
+            if r.fails:
+                ax.plot(j, i, "x", color="k", ms=22, mew=1, alpha=0.6)
+            ax.text(j, i, f"{100 * r.penetration_fraction:.0f}%\n{r.cpu_time_s:.0f}s",
+                    ha="center", va="center", fontsize=6)
+        ax.set_xticks(range(len(machs)), [f"{m:g}" for m in machs])
+        ax.set_yticks(range(len(resolutions)), [str(r) for r in resolutions])
+        ax.set_xlabel("Mach number 2 v0")
+        ax.set_title(ch2.SCHEME_LABELS[scheme], fontsize=9)
+    axes[0][0].set_ylabel("particles per unit length")
+    fig.subplots_adjust(right=0.9, wspace=0.08)
+    fig.colorbar(im, cax=fig.add_axes([0.92, 0.15, 0.012, 0.7]),
+                 label="log10 shock density / analytic")
+    t_v0 = ", ".join(f"{t:g}" for t in sorted(df.t_end_v0.unique()))
+    _caption(fig, f"galsph, beyond the thesis: isothermal colliding flows on the unaligned "
+             f"lattice, resolutions {_resolutions(histories)}, at t = {t_v0}/v0; labels: layers past x = 0 as a fraction of free "
+             f"streaming, and CPU time. Crossed: the run fails (shock density off the analytic "
+             f"by more than x{ch2.FAILURE_DENSITY_FACTOR:g}, or more than "
+             f"{100 * ch2.FAILURE_PENETRATION:.0f}% of the layers through); G: the engine's "
+             "guard stopped it.")
+    return fig, {"": df, "numbers": ch2.failure_regions(df)}
+
+
 FIGURES = {
     "fig2_1": fig2_1, "fig2_2": fig2_2, "fig2_3": fig2_3, "fig2_4": fig2_4, "fig2_5": fig2_5,
     "fig2_6": fig2_6, "fig2_7": fig2_7, "fig2_8": fig2_8, "fig2_9": fig2_9, "fig2_10": fig2_10,
     "fig2_11": fig2_11, "ch2_speed_accuracy": speed_accuracy,
     "ch2_penetration_mach": penetration_mach, "ch2_courant": courant,
-    "ch2_source_term": source_term,
+    "ch2_source_term": source_term, "ch2_failure_map": failure_map,
 }
 
 
