@@ -68,6 +68,30 @@ def test_thesis_box_kept_where_it_is_enough():
     assert clear_half_length("isothermal", 1.0, 8, 4.0, 5 / 3, 1.2) == 8.0
 
 
+@pytest.mark.parametrize("resolution", range(4, 13))
+def test_auto_box_puts_the_streams_symmetric_about_x0(resolution):
+    """Each stream holds whole layers at -/+(k + 1/2) d, so no particle starts on x = 0 and the
+    fronts meet at x = 0 with the unaligned (d/2, d/2) stacking (Fig 2.7: with 5.5 at
+    resolution 7 an odd layer count put the contact at -d/2, and 13 compressed layers of the
+    x > 0 stream were counted as penetrating)."""
+    from galsph.experiments.shocktube import shocktube_lattice
+
+    for v0, t_v0 in ((1.0, 4.0), (5.0, 4.0), (10.0, 2.5), (20.0, 8.0)):
+        half = clear_half_length("isothermal", v0, resolution, t_v0 / v0, 5 / 3, 1.2)
+        pos, lab = shocktube_lattice("unaligned", resolution, half)
+        x = pos[:, 0]
+        assert np.sort(x[lab["stream"] > 0]) == pytest.approx(np.sort(-x[lab["stream"] < 0]))
+        assert np.abs(x).min() == pytest.approx(0.5 / resolution)
+        front = [pos[(lab["stream"] == s) & (np.abs(x) < 0.6 / resolution)] for s in (1, -1)]
+        shift = (front[0][0, 1:] - front[1][:, 1:]) * resolution
+        assert np.min(np.abs(np.abs(shift) % 1 - 0.5).sum(axis=1)) < 1e-9  # (d/2, d/2) apart
+
+
+def test_an_odd_layer_count_is_refused():
+    with pytest.raises(ch2.InputError, match="whole number"):
+        run_shocktube_history("asph", "unaligned", "isothermal", 5.0, 7, 0.1, half_length=5.5)
+
+
 def test_larger_source_term_cuts_penetration(offset_runs):
     """Table 2.2 / Section 2.4.2: ten times the source term of eq 2.12 raises the peak alpha
     several-fold and lets fewer layers through by t = 4/v0."""

@@ -41,6 +41,18 @@ def test_variable_alpha_stays_below_the_compression_bound_only_with_wake_up():
     assert 2.0 < peaks[True] < bound < peaks[False]
 
 
+def test_axsph_at_mach_40_completes_with_the_wake_up():
+    """Table 2.1, aXSPH, v0 = 20: before the wake-up a particle asleep on a long step crossed
+    the opposing stream's front, and eq 2.9 extrapolated its h from div v = +256 past the
+    periodic box's limit (the h guard at t = 0.188). With it the run completes and no h grows
+    above its start (benchmarks/2026-12-21-ch2-failures/h_guard)."""
+    snap, hist = run_shocktube_history("axsph", "offset", "isothermal", 20.0, 4, 0.2,
+                                       samples=4, half_length="auto", on_guard="record")
+    assert hist.attrs["status"] == "completed"
+    free = snap.boundary.values == 0  # (the held outer layers lack neighbours beyond them)
+    assert snap.h.values[free].max() <= 1.2 / 4 * 1.001
+
+
 def test_snapshot_schema():
     ds = run_shocktube("axsph", "offset", "adiabatic", 2.0, 4, 0.1)
     for name in ("x", "y", "z", "vx", "vy", "vz", "mass", "rho", "h", "alpha", "u", "layer",

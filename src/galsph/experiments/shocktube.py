@@ -11,8 +11,8 @@ individual alpha like the rest (Section 2.3: "boundary particles are also alloca
 values of alpha").  Six layers are two kernel supports, enough that no free particle feels the
 density deficit at the outer edge.  The boundary layers reach the shocked gas at about
 t = (L - 6d - 2h) / (v0 c_s + v_shock); `boundary_clear_until` in the output says when, and
-`half_length="auto"` picks the shortest box (a multiple of 1/2, at least the thesis's L = 4) that
-keeps them clear until t_end: the central evolution does not depend on L before that time, since
+`half_length="auto"` picks the shortest box (a multiple of 1/2 holding whole layers, at least the
+thesis's L = 4) that keeps them clear until t_end: the central evolution does not depend on L before that time, since
 the boundary layers carry exactly the inflow they replace.
 
 `run_shocktube_history` also records, at evenly spaced times, what Chapter 2 plots against time:
@@ -81,12 +81,14 @@ def boundary_clear_time(half_length, eos, v0, resolution, gamma, hfact):
 
 
 def clear_half_length(eos, v0, resolution, t_end, gamma, hfact):
-    """The shortest box half-length, a multiple of 1/2 and at least the thesis's 4, whose inflow
-    boundary layers stay clear of the shocked gas until t_end."""
+    """The shortest box half-length, at least the thesis's 4, whose inflow boundary layers stay
+    clear of the shocked gas until t_end: a multiple of 1/2 that holds a whole number of layers
+    (an integer for an odd resolution; see `setup_shocktube`)."""
     cs0 = sound_speed(eos, gamma)
     speed = (v0 + shock_state(eos, v0, gamma)["v_shock"]) * cs0
     need = speed * t_end + (BOUNDARY_LAYERS + 2.0 * hfact) / resolution
-    return max(HALF_LENGTH, 0.5 * math.ceil(2.0 * need - 1e-9))
+    step = 0.5 if resolution % 2 == 0 else 1.0
+    return max(HALF_LENGTH, step * math.ceil(need / step - 1e-9))
 
 
 def setup_shocktube(scheme, lattice, eos, v0, resolution, t_end, half_length=HALF_LENGTH,
@@ -112,6 +114,13 @@ def setup_shocktube(scheme, lattice, eos, v0, resolution, t_end, half_length=HAL
     _check("half_length", half_length, isinstance(half_length, (int, float))
            and half_length > BOUNDARY_LAYERS / resolution + 1.0,
            "must be 'auto' or a number long enough for the boundary layers")
+    # Each stream must hold whole layers, at x = -/+(k + 1/2) d.  With an odd layer count one
+    # layer starts on x = 0, the contact sits at x = -d/2 and the plane the layers are counted
+    # at lies inside the compressed gas (Fig 2.7 at resolution 7 counted 13 layers so).
+    layers = half_length * resolution
+    _check("half_length", half_length, abs(layers - round(layers)) < 1e-9,
+           f"half_length x resolution must be a whole number (each stream holds whole layers "
+           f"of spacing 1/{resolution}, none starting on x = 0)")
     pos, labels = shocktube_lattice(lattice, resolution, half_length)
     stream, boundary = labels["stream"], labels["boundary"] == 1
     d = 1.0 / resolution
