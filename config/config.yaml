@@ -44,6 +44,9 @@ shocktube:
        eos: [isothermal], v0: [1], resolution: [6], t_end: [1]}
     - {name: fig2.9, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
        eos: [isothermal], v0: [10], resolution: [8], t_end: [0.25]}
+    # Fig 2.9 again with h held to at least 30 neighbours (results/figures/ch2_neighbour_floor.png)
+    - {name: fig2.9-floor, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
+       eos: [isothermal], v0: [10], resolution: [8], t_end: [0.25], min_neighbours: [30]}
     - {name: fig2.10, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
        eos: [adiabatic], v0: [1], resolution: [6], t_end: [1]}
     - {name: fig2.11, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
@@ -127,9 +130,11 @@ disk:
 # 60 ways (167 Msun) from 50 to 100 Myr, about 4 minutes: Fig 6.7's clouds. Its cloud count
 # depends on how long the gas has been at the fine mass: 18 from 80 Myr, 50 from 50 Myr, 45
 # from 20 Myr (the thesis: 88; benchmarks/2026-12-21-zoom-clouds).
-# convergence: that section again at K = 8, 27 and 64 (312, 93 and 39 Msun; zooms
-# T50-section-K8 ...), about 4 minutes with their H2 and catalogues: its clouds against
-# particle mass (results/figures/zoom_convergence.png).
+# convergence: that section again at K = 8 and 27 (312 and 93 Msun; zooms T50-section-K8 ...),
+# about a minute with their H2 and catalogues: its clouds against particle mass
+# (results/figures/zoom_convergence.png). Adding 64 to the factors (39 Msun, about 3.5 more
+# minutes; benchmarks/2026-12-21-zoom-clouds) no longer fits the hour beside Chapter 2's
+# failure map and neighbour-floor runs.
 zoom:
   threads: 2
   runs:
@@ -140,7 +145,7 @@ zoom:
     - {name: two-phase-section, run: two-phase, time: 100, start: 50, centre: [-7.2, -2.3],
        size: 1.2, factor: 60}
   fig7_3: fig7.3
-  convergence: {of: T50-section, factors: [8, 27, 64]}
+  convergence: {of: T50-section, factors: [8, 27]}
 # Thesis Chapter 3 (Table 3.1, Figs 3.1-3.16) at 1e4 particles per run (the thesis: 2e5, and
 # 2e6 / 3e6 for the fractals); one seed (config/thesis.yaml runs three: the scatter between
 # realisations); the slope against N for two scenes at 5e3, 1e4 and 2e4. All keys:

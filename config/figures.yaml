@@ -526,6 +526,9 @@ extras:
   - id: ch2_source_term
     output: results/figures/ch2_source_term.png
     description: "Chapter 2: shock density and width against the alpha source-term factor (Table 2.2 runs)"
+  - id: ch2_neighbour_floor
+    output: results/figures/ch2_neighbour_floor.png
+    description: "Chapter 2: Fig 2.9 (isothermal Mach 20) with and without a neighbour-number floor on h, the cure of XSPH's column runaway"
   - id: ch2_failure_map
     output: results/figures/ch2_failure_map.png
     description: "Chapter 2: where each code fails (guard, shock density, penetration) against Mach number and resolution"

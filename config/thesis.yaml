@@ -134,6 +134,14 @@ shocktube:
       v0: [10]
       resolution: [11]
       t_end: [0.25]
+    - name: fig2.9-floor  # the same with h held to at least 30 neighbours
+      scheme: [sph, xsph, asph, axsph]
+      lattice: [unaligned]
+      eos: [isothermal]
+      v0: [10]
+      resolution: [11]
+      t_end: [0.25]
+      min_neighbours: [30]
     - name: fig2.10  # Mach 2 adiabatic, t = 1
       scheme: [sph, xsph, asph, axsph]
       lattice: [unaligned]

@@ -11,7 +11,8 @@ from galsph.io import read_csv, read_dataset
 TABLES = ["table2_1", "table2_2", "table2_3", "table2_4"]
 FIGURES = ["fig2_1", "fig2_2", "fig2_3", "fig2_4", "fig2_5", "fig2_6", "fig2_7", "fig2_8",
            "fig2_10", "ch2_speed_accuracy_mach2", "ch2_penetration_mach", "ch2_courant",
-           "ch2_source_term", "ch2_failure_map"]  # smoke.yaml: no Figs 2.9, 2.11, Mach 20
+           "ch2_source_term", "ch2_failure_map",
+           "ch2_neighbour_floor"]  # smoke.yaml has no sweeps for Figs 2.9, 2.11, Mach 20
 VOLATILE = {"created", "wall_time_s", "cpu_time_s"}
 
 

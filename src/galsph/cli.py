@@ -162,6 +162,9 @@ def _add_shocktube(subparsers):
     sph.add_argument("--courant", type=float, metavar="C", help="Courant factor")
     sph.add_argument("--force-factor", type=float, metavar="F",
                      help="factor f of the force criterion dt = f sqrt(h/|a|) (default 0.25)")
+    sph.add_argument("--min-neighbours", type=int, metavar="N",
+                     help="neighbour-number floor: h never holds fewer than N neighbours "
+                     "(default 0: eq 2.7 alone)")
     box = p.add_argument_group("box and physics")
     box.add_argument("--half-length", type=_half_length, metavar="L|auto",
                      help="the box is -L < x < L (default 4, the thesis's); 'auto': the "
@@ -230,7 +233,9 @@ def _run_shocktube(args):
         "source_factor", "alpha_init", "alpha_star", "integrator", "timestepping", "courant",
         "threads", "checkpoint_dir", "checkpoint_every")}
     params["progress"] = sys.stderr.isatty() if args.progress is None else args.progress
-    for name in ("half_length", "force_factor"):
+    if args.min_neighbours is not None and args.min_neighbours < 0:
+        p.error(f"--min-neighbours {args.min_neighbours}: must be an integer >= 0")
+    for name in ("half_length", "force_factor", "min_neighbours"):
         if getattr(args, name) is not None:
             params[name] = getattr(args, name)
     if args.pressure_free:
@@ -275,7 +280,8 @@ def _add_chapter2(subparsers):
         description="Build one table (CSV) or figure (PNG, with the CSV of what it plots beside "
         "it) of thesis Chapter 2 from the snapshots and histories of `galsph shocktube` runs. "
         "Tables: " + ", ".join(_CH2_TABLES) + "; figures: fig2_1 ... fig2_11, "
-        "ch2_speed_accuracy, ch2_penetration_mach, ch2_courant, ch2_source_term, ch2_failure_map.",
+        "ch2_speed_accuracy, ch2_penetration_mach, ch2_courant, ch2_source_term, ch2_failure_map, "
+        "ch2_neighbour_floor.",
     )
     p.add_argument("product", metavar="PRODUCT", help="table or figure name")
     p.add_argument("--out", required=True, metavar="FILE",

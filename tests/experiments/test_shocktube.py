@@ -53,6 +53,27 @@ def test_axsph_at_mach_40_completes_with_the_wake_up():
     assert snap.h.values[free].max() <= 1.2 / 4 * 1.001
 
 
+def test_neighbour_floor_stops_the_xsph_column_runaway():
+    """Fig 2.9's failure at 4 particles per unit length: XSPH, Mach 20, t = 0.25. The 100-fold
+    compression is in x only; XSPH keeps the particles in x-columns, eq 2.7 shrinks h inside
+    a column (8 neighbours) and the 3D sum over a line runs away to 25 times eq 2.19's density.
+    Holding 30 neighbours keeps h across the columns: the plateau comes back to the analytic
+    value within the smoothing of an unresolved layer."""
+    from galsph.analysis.shocks import shock_state
+
+    state = shock_state("isothermal", 10.0)
+    plateau = {}
+    for floor in (0, 30):
+        ds = run_shocktube("xsph", "unaligned", "isothermal", 10.0, 4, 0.25, half_length="auto",
+                           min_neighbours=floor)
+        inside = (np.abs(ds.x.values) < 0.5 * state["v_shock"] * 0.25) & (ds.boundary == 0)
+        plateau[floor] = ds.rho.values[inside].mean() / state["rho1"]
+        if floor:
+            assert ds.attrs["neighbours_min"] >= floor
+    assert plateau[0] > 5.0
+    assert 0.3 < plateau[30] < 2.0
+
+
 def test_snapshot_schema():
     ds = run_shocktube("axsph", "offset", "adiabatic", 2.0, 4, 0.1)
     for name in ("x", "y", "z", "vx", "vy", "vz", "mass", "rho", "h", "alpha", "u", "layer",

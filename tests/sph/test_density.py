@@ -85,9 +85,47 @@ def test_h_solve_from_a_flat_start_converges():
     h0, r = data[0], data[1:]
     n = r.size
     h, rho, _, nn, status = _solve_h(1.0, h0, np.inf, n, r, np.ones(n), np.zeros(n),
-                                     np.empty((3, n)), 3, 1.2, 1e-3)
+                                     np.empty((3, n)), 3, 1.2, 1e-3, 0)
     assert status == OK
     rho_sum = kernel_array(np.concatenate([[0.0], r]), h, 3).sum()
     assert rho == pytest.approx(rho_sum, rel=1e-4)
     assert rho == pytest.approx((1.2 / h) ** 3, rel=1e-12)
     assert nn == np.count_nonzero(r < 2.0 * h)
+
+
+def _column_neighbours(spacing=0.01, lateral=0.125, rows=3, per_row=200):
+    """Separations from a particle of a column of spacing `spacing` along x to the particles of
+    its own and the neighbouring columns `lateral` apart: gas compressed in x only (Fig 2.9)."""
+    k = np.arange(-per_row, per_row + 1)
+    pts = [(i * spacing, jy * lateral, jz * lateral) for i in k
+           for jy in range(-rows, rows + 1) for jz in range(-rows, rows + 1)]
+    r = np.linalg.norm(np.array(pts), axis=1)
+    return np.sort(r[r > 0])
+
+
+def test_neighbour_floor_holds_h_at_the_lateral_spacing():
+    """Columns 0.01 apart in x and 0.125 across (a 100-fold compression in x of a lattice of
+    spacing 1/8): eq 2.7 alone settles on h ~ 2 hfact^3 spacing / 3, inside the particle's own
+    column, where the 3D sum sees a line and rho runs away; the floor of 50 neighbours holds h
+    across the neighbouring columns, and rho is then the sum at that h (eq 2.5)."""
+    from galsph.sph.density import OK, _solve_h
+    from galsph.sph.kernel import kernel_array
+
+    r = _column_neighbours()
+    n = r.size
+    args = (n, r, np.ones(n), np.zeros(n), np.empty((3, n)), 3, 1.2, 1e-3)
+    h0, rho0, _, nn0, st0 = _solve_h(1.0, 0.05, np.inf, *args, 0)
+    h1, rho1, _, nn1, st1 = _solve_h(1.0, 0.05, np.inf, *args, 50)
+    assert st0 == st1 == OK
+    assert 2.0 * h0 < 0.125 and nn0 < 50  # within its own column
+    assert nn1 >= 50 and nn1 == np.count_nonzero(r < 2.0 * h1)
+    assert np.count_nonzero(r < 2.0 * h1 * (1 - 1e-6)) < 50  # no wider than it must be
+    assert 2.0 * h1 > 0.125  # reaches the next columns
+    assert rho1 == pytest.approx(kernel_array(np.concatenate([[0.0], r]), h1, 3).sum(),
+                                 rel=1e-12)
+    mean = 1.0 / (0.01 * 0.125 ** 2)  # mass per volume of the columns
+    assert abs(np.log(rho1 / mean)) < abs(np.log(rho0 / mean))
+    assert 0.5 < rho1 / mean < 2.0 < rho0 / mean
+    # a floor below the count eq 2.7 already has changes nothing
+    assert _solve_h(1.0, 0.05, np.inf, *args, nn0) == (h0, rho0, *_solve_h(
+        1.0, 0.05, np.inf, *args, 0)[2:])

@@ -52,7 +52,7 @@ def cli_options(row):
 # Order of the columns, hence of the parts of each file name.
 SHOCKTUBE_KEYS = ["scheme", "lattice", "eos", "v0", "resolution", "t_end", "t_end_v0", "alpha",
                   "beta", "epsilon", "source_factor", "integrator", "timestepping", "courant",
-                  "force_factor", "half_length", "pressure_free"]
+                  "force_factor", "half_length", "pressure_free", "min_neighbours"]
 SHOCKTUBE_FLOATS = ["v0", "t_end", "alpha", "beta", "epsilon", "source_factor", "courant",
                     "force_factor"]
 SHOCKTUBE_SWEEPS = {
@@ -156,6 +156,7 @@ CH2_PRODUCTS = {
                     f"--window {CH2['speed_window_mach20']}"),
     "ch2_source_term": ("figures", "ch2_source_term", ["table2.2"], [], ""),
     "ch2_failure_map": ("figures", "ch2_failure_map", ["failure-map"], ["table2.4"], ""),
+    "ch2_neighbour_floor": ("figures", "ch2_neighbour_floor", ["fig2.9-floor"], ["fig2.9"], ""),
 }
 
 

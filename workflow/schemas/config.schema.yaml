@@ -664,3 +664,8 @@ $defs:
         type: array
         minItems: 1
         items: {type: boolean}
+      min_neighbours:
+        description: "neighbour-number floor of h (0: eq 2.7 alone; Fig 2.9 with and without)"
+        type: array
+        minItems: 1
+        items: {type: integer, minimum: 0}

@@ -378,6 +378,47 @@ def profile_numbers(snapshots, figure):
 
 # --- beyond the thesis -------------------------------------------------------------------------
 
+def neighbour_floor_study(snapshots):
+    """Fig 2.9 with and without the neighbour-number floor (SPHParameters.min_neighbours): one
+    row per run with the smoothed plateau density against eq 2.19 (`profile_numbers`), the
+    90th percentile of the particles' density in the analytic shocked layer, the fewest
+    neighbours, the smallest h against the lattice spacing, and the cost."""
+    rows = []
+    for ds in snapshots:
+        a = ds.attrs
+        s = shock_state(a["eos"], a["v0"], a["sph_gamma"])
+        free = ds.boundary.values == 0
+        inside = free & (np.abs(ds.x.values) < s["v_shock"] * a["sound_speed"] * a["time"])
+        rho_in = ds.rho.values[inside]
+        rows.append({"scheme": a["scheme"], "min_neighbours": int(a.get("sph_min_neighbours", 0)),
+                     "mach": 2 * a["v0"], "resolution": a["resolution"], "time": a["time"],
+                     "rho_ratio": profile_numbers([ds], "fig2.9").rho_ratio.iloc[0],
+                     "rho_p90_ratio": (float(np.percentile(rho_in, 90)) / s["rho1"]
+                                       if rho_in.size else np.nan),
+                     "neighbours_min": a["neighbours_min"],
+                     "h_min_over_spacing": float(ds.h.values[free].min()) * a["resolution"],
+                     "cpu_time_s": a["cpu_time_s"], "particle_updates": a["particle_updates"],
+                     "status": a.get("status", "")})
+    if not rows:
+        raise InputError("neighbour floor: no Fig 2.9 run")
+    return pd.DataFrame(rows).sort_values(["scheme", "min_neighbours"]).reset_index(drop=True)
+
+
+def neighbour_floor_effect(study):
+    """Per scheme and resolution: the plateau density over eq 2.19 and the CPU time without
+    the floor (min_neighbours 0) and with it, side by side."""
+    off = study[study.min_neighbours == 0].set_index(["scheme", "resolution"])
+    on = study[study.min_neighbours > 0].set_index(["scheme", "resolution"])
+    both = off.join(on, lsuffix="_without", rsuffix="_with", how="inner")
+    if both.empty:
+        raise InputError("neighbour floor: no scheme has runs with and without the floor")
+    both["cpu_ratio"] = both.cpu_time_s_with / both.cpu_time_s_without
+    return both[["min_neighbours_with", "rho_ratio_without", "rho_ratio_with",
+                 "rho_p90_ratio_without", "rho_p90_ratio_with", "neighbours_min_without",
+                 "neighbours_min_with", "cpu_time_s_without", "cpu_time_s_with",
+                 "cpu_ratio"]].reset_index()
+
+
 def speed_accuracy(snapshots, window):
     """L1 density error over |x| < window (`analysis.shocks.l1_density_error`) against the
     run's wall-clock and CPU time, per scheme, integrator and resolution; and the runs on the

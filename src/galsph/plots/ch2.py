@@ -477,6 +477,50 @@ def source_term(snapshots, histories):
     return fig, {"": df, "numbers": df.dropna(subset=["thesis_rho_change"])}
 
 
+def neighbour_floor(snapshots, histories=()):
+    """Fig 2.9 (isothermal Mach 20) with and without the neighbour-number floor, per scheme:
+    the smoothed density along y = z = 0 beside eq 2.19 (left) and the particles' h in the
+    shocked gas against the lattice spacing d (right: below 2h = d/sqrt(2) a particle's
+    kernel stays inside its own x-column)."""
+    plt = _plt()
+    study = ch2.neighbour_floor_study(snapshots)
+    schemes = [s for s in ch2.SCHEMES if s in set(study.scheme)]
+    a0 = snapshots[0].attrs
+    x = np.linspace(-0.3, 0.3, 301)
+    fig, axes = plt.subplots(len(schemes), 2, figsize=(10, 2.6 * len(schemes) + 0.6),
+                             sharex=True, squeeze=False)
+    frames = []
+    for row, scheme in zip(axes, schemes):
+        for ds in sorted((d for d in snapshots if d.attrs["scheme"] == scheme),
+                         key=lambda d: int(d.attrs.get("sph_min_neighbours", 0))):
+            floor = int(ds.attrs.get("sph_min_neighbours", 0))
+            label = f"floor {floor}" if floor else "eq 2.7 alone"
+            colour = "tab:green" if floor else "tab:red"
+            prof = _profile_frame(ds, x).assign(min_neighbours=floor)
+            frames.append(prof)
+            row[0].plot(x, prof.rho, color=colour, label=label)
+            free = (ds.boundary.values == 0) & (np.abs(ds.x.values) < 0.3)
+            row[1].plot(ds.x.values[free], ds.h.values[free] * ds.attrs["resolution"], ".",
+                        color=colour, ms=1.5, label=label)
+        _analytic_line(row[0], x, prof.rho_analytic)
+        row[0].set_yscale("log")
+        row[0].set_ylabel(f"{ch2.SCHEME_LABELS[scheme]}: density")
+        row[1].axhline(0.5 / np.sqrt(2.0), color="k", lw=0.8, ls=":")
+        row[1].set_yscale("log")
+        row[1].set_ylabel("h / d")
+        row[0].legend(fontsize=7)
+    for ax in axes[-1]:
+        ax.set_xlabel("x")
+    _caption(fig, f"galsph, cf. thesis Fig 2.9: isothermal Mach {2 * a0['v0']:g} at "
+             f"t = {a0['time']:g}, unaligned lattice, resolution {_resolutions(snapshots)}, "
+             "with eq 2.7's h alone (red) and with the neighbour-number floor (green); "
+             "dashed: eq 2.19. Right: h of the particles over the lattice spacing d; dotted: "
+             "2h = d/sqrt(2), the distance to the nearest x-column of the unaligned lattice, "
+             "below which a kernel sees only its own column.")
+    return fig, {"": pd.concat(frames, ignore_index=True),
+                 "numbers": ch2.neighbour_floor_effect(study)}
+
+
 def failure_map(snapshots, histories):
     """Where each method fails: per scheme a grid of Mach number against resolution, coloured
     by the shock density over the analytic one, each cell labelled with the penetrated fraction
@@ -530,6 +574,7 @@ FIGURES = {
     "fig2_11": fig2_11, "ch2_speed_accuracy": speed_accuracy,
     "ch2_penetration_mach": penetration_mach, "ch2_courant": courant,
     "ch2_source_term": source_term, "ch2_failure_map": failure_map,
+    "ch2_neighbour_floor": neighbour_floor,
 }
 
 

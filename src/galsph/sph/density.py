@@ -65,7 +65,36 @@ def _prepare(x, v, m, i, n, sel, buf, pj, r2, fr, fm, fdvdx):
 
 
 @njit(cache=True, error_model="numpy")
-def _solve_h(mi, h, rlim, n, fr, fm, fdvdx, terms, ndim, hfact, tol):
+def _floor_h(mi, h, rlim, n, fr, fm, fdvdx, ndim, n_min):
+    """The neighbour-number floor: if fewer than n_min neighbours lie within 2h, widen h to
+    just past the n_min-th nearest and take rho and div v from the sum at that h (eq 2.5), not
+    from eq 2.7.  Returns (h, rho, div v, neighbour count, status) like `_solve_h`, or h < 0
+    when the floor does not bind."""
+    count = 0
+    for k in range(n):
+        count += fr[k] < 2.0 * h
+    if count >= n_min:
+        return -1.0, 0.0, 0.0, 0, OK
+    if n < n_min:
+        return 0.5 * rlim * SLACK, 0.0, 0.0, 0, NEED_WIDER
+    hf = 0.5 * np.sort(fr[:n])[n_min - 1] * (1.0 + 1e-9)
+    if 2.0 * hf > rlim:
+        return hf, 0.0, 0.0, 0, NEED_WIDER
+    hinv = 1.0 / hf
+    wnorm = sigma(ndim) * hinv ** ndim
+    rho_s = mi * wnorm
+    dv = 0.0
+    nn = 0
+    for k in range(n):
+        q = fr[k] * hinv
+        rho_s += fm[k] * wnorm * w_q(q)
+        dv += fm[k] * fdvdx[k] * wnorm * hinv * dw_q(q)
+        nn += fr[k] < 2.0 * hf
+    return hf, rho_s, dv / rho_s, nn, OK
+
+
+@njit(cache=True, error_model="numpy")
+def _solve_h(mi, h, rlim, n, fr, fm, fdvdx, terms, ndim, hfact, tol, n_min):
     """Newton-bisection solution of rho(h) = m (hfact/h)^d over a filtered candidate list
     (separations fr, masses fm, (v_j - v_i).(r_i - r_j)/r in fdvdx; `terms` is (3, >= n)
     scratch).
@@ -81,6 +110,7 @@ def _solve_h(mi, h, rlim, n, fr, fm, fdvdx, terms, ndim, hfact, tol):
     `tol` h; the density is then m (hfact/h)^d at the new h, which equals the summation
     (eq 2.5) to O(tol^2).  Returns (h, rho, div v, neighbour count, status); status NEED_WIDER
     means the support 2h would pass `rlim`, the radius the candidate list is complete to.
+    With n_min > 0 a converged h is then held to at least n_min neighbours (`_floor_h`).
     """
     hlo = 0.0
     hhi = np.inf
@@ -124,19 +154,28 @@ def _solve_h(mi, h, rlim, n, fr, fm, fdvdx, terms, ndim, hfact, tol):
         if not (hn > max(hlo, 0.5 * h) and hn < min(hhi, 2.0 * h)):
             hn = 0.5 * (hlo + hhi) if hhi < np.inf else 1.5 * h
         if abs(hn - h) <= tol * h:
+            if n_min > 0:
+                floored = _floor_h(mi, hn, rlim, n, fr, fm, fdvdx, ndim, n_min)
+                if floored[0] > 0.0:
+                    return floored
             return hn, mi * (hfact / hn) ** ndim, dv / rho_s, nn, OK
         h = hn
     return h, 0.0, 0.0, 0, FAILED
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _store(i, h_i, rho_i, divv_i, nneigh_i, status_i, h, rho, divv, nneigh, status):
+def _store(i, h_i, rho_i, divv_i, nneigh_i, status_i, h, rho, divv, nneigh, status, n_min, m,
+           ndim, hfact, excess):
+    """Keep one particle's solution; with a neighbour floor (n_min > 0) also ln(rho over eq
+    2.7's m (hfact/h)^d), 0 where the floor does not bind, for `density_from_h`."""
     h[i] = h_i
     status[i] = status_i
     if status_i == OK:
         rho[i] = rho_i
         divv[i] = divv_i
         nneigh[i] = nneigh_i
+        if n_min > 0:
+            excess[i] = math.log(rho_i / (m[i] * (hfact / h_i) ** ndim))
 
 
 @njit(cache=True, error_model="numpy")
@@ -148,12 +187,14 @@ def _solve_buffers(size):
 
 @njit(cache=True, error_model="numpy", parallel=True)
 def density_pass(leaves, active, slice_offsets, slices, depth, start, end, box_lo, box_hi, hmax,
-                 x, v, m, h, rho, divv, nneigh, status, signs, offsets, ndim, hfact, tol):
+                 x, v, m, h, rho, divv, nneigh, status, excess, signs, offsets, ndim, hfact, tol,
+                 n_min):
     """Update h, rho, div v and neighbour counts of the active particles of the listed leaves.
 
     `h` holds the predicted smoothing lengths on entry (the Newton starting guesses); the
     candidate leaves must be complete to 2 SLACK max(h) of each leaf.  Particles whose h outgrows
-    that get status NEED_WIDER and are finished by `density_wider`.
+    that get status NEED_WIDER and are finished by `density_wider`.  n_min > 0 is the
+    neighbour-number floor (`_floor_h`; `excess` records where it binds).
     """
     nleaf = leaves.shape[0]
     for t in prange(CHUNKS):
@@ -180,20 +221,21 @@ def density_pass(leaves, active, slice_offsets, slices, depth, start, end, box_l
                     n = _gather_set(x, i, reach, self_pos, nb, buf, r2, keep, sel)
                     _prepare(x, v, m, i, n, sel, buf, pj, r2, fr, fm, fdvdx)
                     hi_, rho_i, dv, nn, st = _solve_h(m[i], h0, reach, n, fr, fm, fdvdx, terms,
-                                                       ndim, hfact, tol)
+                                                       ndim, hfact, tol, n_min)
                     if st == NEED_WIDER and reach < rwalk:
                         # h outgrew its own slack: try again with all of the leaf's candidates
                         wide = 2.0 * (rwalk / (2.0 * h0)) * h0
                         n = _gather_set(x, i, wide, self_pos, nb, buf, r2, keep, sel)
                         _prepare(x, v, m, i, n, sel, buf, pj, r2, fr, fm, fdvdx)
                         hi_, rho_i, dv, nn, st = _solve_h(m[i], hi_, rwalk, n, fr, fm, fdvdx,
-                                                           terms, ndim, hfact, tol)
-                    _store(i, hi_, rho_i, dv, nn, st, h, rho, divv, nneigh, status)
+                                                           terms, ndim, hfact, tol, n_min)
+                    _store(i, hi_, rho_i, dv, nn, st, h, rho, divv, nneigh, status, n_min, m,
+                           ndim, hfact, excess)
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
-def density_wider(idx, margin, x, v, m, h, rho, divv, nneigh, status, depth, start, end, box_lo,
-                  box_hi, hmax, kind, lo, hi, signs, offsets, ndim, hfact, tol):
+def density_wider(idx, margin, x, v, m, h, rho, divv, nneigh, status, excess, depth, start, end,
+                  box_lo, box_hi, hmax, kind, lo, hi, signs, offsets, ndim, hfact, tol, n_min):
     """Finish the NEED_WIDER particles `idx` with their own, widening, neighbour walks."""
     for c in prange(idx.shape[0]):
         i = idx[c]
@@ -215,15 +257,20 @@ def density_wider(idx, margin, x, v, m, h, rho, divv, nneigh, status, depth, sta
             n = _gather_set(x, i, reach, self_pos, nb, buf, r2, keep, sel)
             _prepare(x, v, m, i, n, sel, buf, pj, r2, fr, fm, fdvdx)
             hi_, rho_i, dv, nn, st = _solve_h(m[i], h0, reach, n, fr, fm, fdvdx, terms, ndim,
-                                               hfact, tol)
-            _store(i, hi_, rho_i, dv, nn, st, h, rho, divv, nneigh, status)
+                                               hfact, tol, n_min)
+            _store(i, hi_, rho_i, dv, nn, st, h, rho, divv, nneigh, status, n_min, m, ndim,
+                   hfact, excess)
             if st != NEED_WIDER:
                 break
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
-def density_from_h(idx, m, h, rho, ndim, hfact):
-    """rho = m (hfact/h)^d (eq 2.7) for particles whose h was predicted, not re-solved."""
+def density_from_h(idx, m, h, rho, excess, ndim, hfact):
+    """rho = m (hfact/h)^d (eq 2.7) for particles whose h was predicted, not re-solved; times
+    exp(excess) where the neighbour floor held h above eq 2.7's (rho then scales as h^-d from
+    its last sum, as dh/dt = h div v / d implies)."""
     for c in prange(idx.shape[0]):
         i = idx[c]
         rho[i] = m[i] * (hfact / h[i]) ** ndim
+        if excess[i] != 0.0:
+            rho[i] *= math.exp(excess[i])

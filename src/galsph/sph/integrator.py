@@ -60,10 +60,12 @@ PER_PARTICLE = (
     "xb", "kx", "vb", "kv", "ub", "ku", "alb", "kal", "hb", "th",
     "tb", "next_eval", "bin", "phase",
     "acc", "dudt", "xsph", "dalpha", "mu_max", "neighbour_bin", "status",
-    "ext_rate", "ext_impulse",
+    "ext_rate", "ext_impulse", "rho_excess",
 )
 # absent from checkpoints written before the external field's bookkeeping: read as zeros
 SINCE_EXTERNAL_BOOKKEEPING = ("ext_rate", "ext_impulse")
+# ln(rho / eq 2.7's) where the neighbour floor binds; absent before it: read as zeros
+SINCE_NEIGHBOUR_FLOOR = ("rho_excess",)
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
@@ -393,6 +395,7 @@ class Simulation:
         self.rho = np.zeros(n)
         self.divv = np.zeros(n)
         self.nneigh = np.zeros(n, dtype=np.int64)
+        self.rho_excess = np.zeros(n)
         self.xb, self.kx, self.vb, self.kv = x.copy(), zeros3(), v.copy(), zeros3()
         self.ub, self.ku, self.alb, self.kal = u.copy(), np.zeros(n), alpha.copy(), np.zeros(n)
         self.tb = np.zeros(n, dtype=np.int64)
@@ -503,20 +506,20 @@ class Simulation:
 
         h_pred = self.h[idx]
         density_pass(leaves, active, offs, slices, *tree.arrays(), self.x, self.v, self.mass,
-                     self.h, self.rho, self.divv, self.nneigh, self.status, signs,
-                     offsets, p.ndim, p.hfact, p.h_tolerance)
+                     self.h, self.rho, self.divv, self.nneigh, self.status, self.rho_excess,
+                     signs, offsets, p.ndim, p.hfact, p.h_tolerance, p.min_neighbours)
         status = self.status[idx]
         wider = idx[status == NEED_WIDER]
         if wider.size:
             density_wider(wider, margin, self.x, self.v, self.mass, self.h, self.rho, self.divv,
-                          self.nneigh, self.status, *tree.arrays(), kind, lo, hi, signs,
-                          offsets, p.ndim, p.hfact, p.h_tolerance)
+                          self.nneigh, self.status, self.rho_excess, *tree.arrays(), kind, lo,
+                          hi, signs, offsets, p.ndim, p.hfact, p.h_tolerance, p.min_neighbours)
             status = self.status[idx]
         if np.any(status != OK):
             self._fail(tick, idx[np.argmax(status != OK)], "smoothing-length iteration did "
                        "not converge (too few neighbours for hfact?)")
         inactive = np.flatnonzero(~active)
-        density_from_h(inactive, self.mass, self.h, self.rho, p.ndim, p.hfact)
+        density_from_h(inactive, self.mass, self.h, self.rho, self.rho_excess, p.ndim, p.hfact)
         self.hb[idx] = self.h[idx]
         self.th[idx] = tick
         t_dens = time.perf_counter()
@@ -722,7 +725,8 @@ class Simulation:
             box_d = yaml.safe_load(attrs["box"])
             box = Box(tuple(box_d["kinds"]), tuple(box_d["lo"]), tuple(box_d["hi"]))
             missing = [name for name in (*PER_PARTICLE, "tree_diagonals_at_build")
-                       if name not in arrays and name not in SINCE_EXTERNAL_BOOKKEEPING]
+                       if name not in arrays
+                       and name not in SINCE_EXTERNAL_BOOKKEEPING + SINCE_NEIGHBOUR_FLOOR]
         except (KeyError, ValueError, TypeError, yaml.YAMLError) as exc:
             raise InputError(f"{path} is not a galsph checkpoint ({exc})") from None
         if missing:
@@ -750,6 +754,8 @@ class Simulation:
         sim.timers = {"neighbours": 0.0, "density": 0.0, "force": 0.0, "integrate": 0.0}
         for name in SINCE_EXTERNAL_BOOKKEEPING:
             arrays.setdefault(name, np.zeros((sim.n, 4)))
+        for name in SINCE_NEIGHBOUR_FLOOR:
+            arrays.setdefault(name, np.zeros(sim.n))
         for name in PER_PARTICLE:
             setattr(sim, name, np.ascontiguousarray(arrays[name]))
         sim.tree = KDTree(sim.n, params.leaf_size)

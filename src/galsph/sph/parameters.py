@@ -9,6 +9,8 @@ The four schemes of thesis Section 2.3 are combinations of two switches:
 """
 from dataclasses import asdict, dataclass, fields
 
+import numpy as np
+
 SCHEMES = {"sph": (False, False), "xsph": (True, False), "asph": (False, True),
            "axsph": (True, True)}
 EOS_KINDS = ("isothermal", "adiabatic")
@@ -40,6 +42,10 @@ class SPHParameters:
       hfact           h = hfact (m/rho)^(1/ndim); 1.2 gives ~57 neighbours in 3D (eq 2.7)
       h_tolerance     the h iteration stops when a Newton step changes h by less than this
                       fraction of h; the density then matches the sum to ~h_tolerance^2
+      min_neighbours  neighbour-number floor: where eq 2.7's h holds fewer neighbours within 2h,
+                      h grows to hold this many and rho is the sum at that h (eq 2.5), the way
+                      codes that fix the neighbour number (Bate's ~50) keep h at the lateral
+                      spacing of gas compressed in one direction; 0 (default): eq 2.7 alone
       courant         Courant factor C in dt = C h / v_sig
       signal_speed    v_sig of that condition: monaghan1989 (c + h |div v| + 1.2 (alpha c +
                       beta max|mu|), Monaghan 1989, the form of Benz's and Bate's codes; the
@@ -81,6 +87,7 @@ class SPHParameters:
     external_pressure: float = 0.0
     hfact: float = 1.2
     h_tolerance: float = 1e-3
+    min_neighbours: int = 0
     courant: float = 0.3
     signal_speed: str = "monaghan1989"
     force_factor: float = 0.25
@@ -137,6 +144,8 @@ class SPHParameters:
             bad("limiter_levels", "must be >= 1")
         if self.leaf_size < 2:
             bad("leaf_size", "must be >= 2")
+        if not (isinstance(self.min_neighbours, (int, np.integer)) and self.min_neighbours >= 0):
+            bad("min_neighbours", "must be an integer >= 0")
 
     @property
     def use_xsph(self):
