@@ -1,6 +1,6 @@
-# The default configuration: the whole reproduction sized for 2 cores, 427 jobs; 414 took 48
-# minutes before the zooms of Fig 6.7 and the zoom convergence, which add about 11 (estimated;
-# see the README).
+# The default configuration: the whole reproduction sized for 2 cores, 436 jobs; 414 took 48
+# minutes before the zooms of Fig 6.7, the zoom convergence and Chapter 2's failure map and
+# neighbour-floor runs, which add about 10 (estimated; see the README).
 profile: default
 # Shock tubes: every table and figure of thesis Chapter 2 (Sections 2.3-2.5) and the studies
 # past it, in about 19 minutes on 2 cores. Every key of a sweep but `name` lists values; the
