@@ -165,12 +165,12 @@ shocktube:
       t_end: [1]
       integrator: [rk2, leapfrog]
       half_length: [auto]
-    - name: speed-mach20  # the same for Mach 20 at t = 0.25
+    - name: speed-mach20  # the same for Mach 20 at t = 0.25, up to 12 (issue 15)
       scheme: [sph, xsph, asph, axsph]
       lattice: [unaligned]
       eos: [isothermal]
       v0: [10]
-      resolution: [4, 6, 8]
+      resolution: [4, 6, 8, 10, 12]
       t_end: [0.25]
       integrator: [rk2, leapfrog]
       half_length: [auto]
