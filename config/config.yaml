@@ -8,9 +8,10 @@ profile: default
 # Lower resolutions than the thesis's (config/thesis.yaml has those): the penetration tables
 # and the alpha histories at 4 particles per unit length (thesis 8; the free-streaming count
 # is then 8 and 16 layers at 2/v0 and 4/v0, compare fractions), Figs 2.2-2.4, 2.8, 2.10, 2.11
-# at 6 (thesis 8, 11), Fig 2.7 at 4-7 (thesis 6-12), Fig 2.9 at 8 (thesis 11: below 8 the
-# 100-fold compression of the Mach 20 shock stacks the particles into columns and the density
-# comes out far too high), the speed charts at 4-6.
+# at 6 (thesis 8, 11), Fig 2.7 at 4-7 (thesis 6-12), Fig 2.9 at 8 (thesis 11), the speed
+# charts at 4-6. Every tube holds h to at least 30 neighbours (experiments.shocktube
+# MIN_NEIGHBOURS; without it XSPH's Mach 20 gas, compressed in x only, stacks into columns and
+# runs away to 28 times the analytic density: fig2.9-eq27 below).
 shocktube:
   threads: 1
   sweeps:
@@ -44,9 +45,10 @@ shocktube:
        eos: [isothermal], v0: [1], resolution: [6], t_end: [1]}
     - {name: fig2.9, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
        eos: [isothermal], v0: [10], resolution: [8], t_end: [0.25]}
-    # Fig 2.9 again with h held to at least 30 neighbours (results/figures/ch2_neighbour_floor.png)
-    - {name: fig2.9-floor, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
-       eos: [isothermal], v0: [10], resolution: [8], t_end: [0.25], min_neighbours: [30]}
+    # Fig 2.9 again with eq 2.7's h alone, without the tubes' floor of 30 neighbours
+    # (results/figures/ch2_neighbour_floor.png)
+    - {name: fig2.9-eq27, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
+       eos: [isothermal], v0: [10], resolution: [8], t_end: [0.25], min_neighbours: [0]}
     - {name: fig2.10, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
        eos: [adiabatic], v0: [1], resolution: [6], t_end: [1]}
     - {name: fig2.11, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],

@@ -41,7 +41,7 @@ shocktube:
        resolution: [4], t_end: [0.3]}
     - {name: speed-mach2, scheme: [sph], lattice: [unaligned], eos: [isothermal], v0: [1],
        resolution: [4], t_end: [0.3], integrator: [rk2, leapfrog]}
-    - {name: fig2.9-floor, scheme: [xsph], lattice: [unaligned], eos: [isothermal], v0: [10],
+    - {name: fig2.9-eq27, scheme: [xsph], lattice: [unaligned], eos: [isothermal], v0: [10],
        resolution: [4], t_end: [0.05], min_neighbours: [0, 30]}
     - {name: failure-map, scheme: [asph], lattice: [unaligned], eos: [isothermal], v0: [1],
        resolution: [4], t_end_v0: [4], half_length: [auto]}

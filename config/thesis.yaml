@@ -134,14 +134,14 @@ shocktube:
       v0: [10]
       resolution: [11]
       t_end: [0.25]
-    - name: fig2.9-floor  # the same with h held to at least 30 neighbours
+    - name: fig2.9-eq27  # the same with eq 2.7's h alone, no neighbour floor
       scheme: [sph, xsph, asph, axsph]
       lattice: [unaligned]
       eos: [isothermal]
       v0: [10]
       resolution: [11]
       t_end: [0.25]
-      min_neighbours: [30]
+      min_neighbours: [0]
     - name: fig2.10  # Mach 2 adiabatic, t = 1
       scheme: [sph, xsph, asph, axsph]
       lattice: [unaligned]

@@ -164,7 +164,7 @@ def _add_shocktube(subparsers):
                      help="factor f of the force criterion dt = f sqrt(h/|a|) (default 0.25)")
     sph.add_argument("--min-neighbours", type=int, metavar="N",
                      help="neighbour-number floor: h never holds fewer than N neighbours "
-                     "(default 0: eq 2.7 alone)")
+                     "(default 30; 0: eq 2.7 alone)")
     box = p.add_argument_group("box and physics")
     box.add_argument("--half-length", type=_half_length, metavar="L|auto",
                      help="the box is -L < x < L (default 4, the thesis's); 'auto': the "

@@ -3,8 +3,8 @@ import numpy as np
 import pytest
 
 from galsph.errors import InputError
-from galsph.experiments.shocktube import (isothermal_shock_speed, run_shocktube,
-                                         run_shocktube_history)
+from galsph.experiments.shocktube import (MIN_NEIGHBOURS, isothermal_shock_speed,
+                                         run_shocktube, run_shocktube_history)
 
 
 @pytest.mark.parametrize("signal_speed", ["monaghan1989", "phantom"])
@@ -57,21 +57,22 @@ def test_neighbour_floor_stops_the_xsph_column_runaway():
     """Fig 2.9's failure at 4 particles per unit length: XSPH, Mach 20, t = 0.25. The 100-fold
     compression is in x only; XSPH keeps the particles in x-columns, eq 2.7 shrinks h inside
     a column (8 neighbours) and the 3D sum over a line runs away to 25 times eq 2.19's density.
-    Holding 30 neighbours keeps h across the columns: the plateau comes back to the analytic
-    value within the smoothing of an unresolved layer."""
+    Holding 30 neighbours (the tubes' default) keeps h across the columns: the plateau comes
+    back to the analytic value within the smoothing of an unresolved layer."""
     from galsph.analysis.shocks import shock_state
 
     state = shock_state("isothermal", 10.0)
     plateau = {}
-    for floor in (0, 30):
+    for floor in (0, 30):  # 30: the tubes' default
         ds = run_shocktube("xsph", "unaligned", "isothermal", 10.0, 4, 0.25, half_length="auto",
-                           min_neighbours=floor)
+                           **({"min_neighbours": 0} if floor == 0 else {}))
         inside = (np.abs(ds.x.values) < 0.5 * state["v_shock"] * 0.25) & (ds.boundary == 0)
         plateau[floor] = ds.rho.values[inside].mean() / state["rho1"]
         if floor:
             assert ds.attrs["neighbours_min"] >= floor
     assert plateau[0] > 5.0
     assert 0.3 < plateau[30] < 2.0
+    assert ds.attrs["sph_min_neighbours"] == MIN_NEIGHBOURS == 30  # the tubes' default
 
 
 def test_snapshot_schema():

@@ -156,7 +156,7 @@ CH2_PRODUCTS = {
                     f"--window {CH2['speed_window_mach20']}"),
     "ch2_source_term": ("figures", "ch2_source_term", ["table2.2"], [], ""),
     "ch2_failure_map": ("figures", "ch2_failure_map", ["failure-map"], ["table2.4"], ""),
-    "ch2_neighbour_floor": ("figures", "ch2_neighbour_floor", ["fig2.9-floor"], ["fig2.9"], ""),
+    "ch2_neighbour_floor": ("figures", "ch2_neighbour_floor", ["fig2.9-eq27"], ["fig2.9"], ""),
 }
 
 

@@ -43,6 +43,12 @@ HALF_LENGTH = 4.0
 HALF_WIDTH = 1.0
 BOUNDARY_LAYERS = 6
 DT_MAX = 0.05  # upper bound on the largest block step, in units of (length / c_s)
+# h is held to at least this many neighbours (SPHParameters.min_neighbours).  Eq 2.7 alone lets
+# XSPH's gas, compressed in x only, shrink h inside its own x-column and run away to 28 times
+# the density of eq 2.19 (Fig 2.9); the thesis's code kept "usually ~50" neighbours (Section
+# 2.1).  The floor changes 9 of Tables 2.1 and 2.4's 80 cells by 1-2 layers at resolution 4
+# (benchmarks/2026-12-21-ch2-failures/fig2_9).  0 restores eq 2.7 alone.
+MIN_NEIGHBOURS = 30
 CODE_UNITS = {"length": "1", "velocity": "1", "mass": "1", "density": "1", "energy": "1",
               "time": "1"}
 
@@ -57,12 +63,14 @@ def _check(name, value, ok, why):
 
 
 def shocktube_parameters(scheme, eos, t_end, **sph_options):
-    """SPHParameters for a shock tube; options left at None keep the thesis defaults."""
+    """SPHParameters for a shock tube; options left at None keep the thesis defaults (and the
+    neighbour floor MIN_NEIGHBOURS)."""
     _check("scheme", scheme, scheme in SCHEMES, f"unknown scheme, choose from {', '.join(SCHEMES)}")
     _check("eos", eos, eos in EOS_KINDS, f"choose from {', '.join(EOS_KINDS)}")
     # numpy scalars (values read from a dataset) as plain Python numbers, for the YAML config
     options = {k: v.item() if isinstance(v, np.generic) else v for k, v in sph_options.items()
                if v is not None}
+    options.setdefault("min_neighbours", MIN_NEIGHBOURS)
     steps = math.ceil(t_end / DT_MAX - 1e-9)
     try:
         return SPHParameters(ndim=3, scheme=scheme, eos=eos, dt_max=float(t_end) / steps,
