@@ -62,7 +62,8 @@ def main():
                   f"rho/rho0 {pk.rho_over_rho0:8.1f} bound {pk.bound:5.2f} crossed {pk.crossed} "
                   f"depth {pk.depth} rho_max {df.rho_max.max():.0f}", flush=True)
     out = pd.concat(frames, ignore_index=True)
-    out.to_csv(HERE / f"alpha_trace_res{args.res}.csv", index=False)
+    peaks = out.loc[out.groupby(["scheme", "v0"]).alpha_max.idxmax()]
+    peaks.to_csv(HERE / f"alpha_peaks_res{args.res}.csv", index=False)
     # the cause: the same Mach 40 run with block steps without wake-up, and with one global step
     rows = []
     for tv in (4, 8):
