@@ -12,8 +12,8 @@ values of alpha").  Six layers are two kernel supports, enough that no free part
 density deficit at the outer edge.  The boundary layers reach the shocked gas at about
 t = (L - 6d - 2h) / (v0 c_s + v_shock); `boundary_clear_until` in the output says when, and
 `half_length="auto"` picks the shortest box (a multiple of 1/2 holding whole layers, at least the
-thesis's L = 4) that keeps them clear until t_end: the central evolution does not depend on L before that time, since
-the boundary layers carry exactly the inflow they replace.
+thesis's L = 4) that keeps them clear until t_end: the central evolution does not depend on L
+before that time, since the boundary layers carry exactly the inflow they replace.
 
 `run_shocktube_history` also records, at evenly spaced times, what Chapter 2 plots against time:
 the largest alpha (Figs 2.3, 2.5-2.7), the layers past x = 0 (Tables 2.1-2.4) and the density of

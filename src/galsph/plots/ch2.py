@@ -561,7 +561,8 @@ def failure_map(snapshots, histories):
     t_v0 = ", ".join(f"{t:g}" for t in sorted(df.t_end_v0.unique()))
     _caption(fig, f"galsph, beyond the thesis: isothermal colliding flows on the unaligned "
              f"lattice, resolutions {', '.join(str(r) for r in resolutions)}, at t = {t_v0}/v0; "
-             f"labels: layers past x = 0 as a fraction of free streaming, and CPU time. Crossed: the run fails (shock density off the analytic "
+             f"labels: layers past x = 0 as a fraction of free streaming, and CPU time. "
+             f"Crossed: the run fails (shock density off the analytic "
              f"by more than x{ch2.FAILURE_DENSITY_FACTOR:g}, or more than "
              f"{100 * ch2.FAILURE_PENETRATION:.0f}% of the layers through); G: the engine's "
              "guard stopped it.")
