@@ -346,6 +346,7 @@ def test_every_integer_option_refuses_negative(files, tmp_path, monkeypatch, cap
     ("h2-parcel", ["--temperature", "-20"], "--temperature -20"),
     ("clumps", ["--threshold", "-1"], "--threshold -1"),
     ("shocktube", ["--courant", "0"], "--courant 0"),
+    ("shocktube", ["--min-neighbours", "-1"], "--min-neighbours -1"),
     ("shocktube", ["--alpha", "-1"], "--alpha -1"),
     ("shocktube", ["--history", "h.nc", "--history-samples", "0"], "--history-samples 0"),
     ("disk", ["--snapshot-every", "0"], "--snapshot-every 0"),

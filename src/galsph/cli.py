@@ -113,7 +113,8 @@ _SHOCKTUBE_REQUIRED = ("scheme", "lattice", "eos", "v0", "resolution", "t_end", 
 _SHOCKTUBE_BOUNDS = {"alpha": (0.0, False), "beta": (0.0, False), "epsilon": (0.0, False),
                      "source_factor": (0.0, False),
                      "alpha_init": (0.0, False), "alpha_star": (0.0, False),
-                     "courant": (0.0, True), "force_factor": (0.0, True)}
+                     "courant": (0.0, True), "force_factor": (0.0, True),
+                     "min_neighbours": (0, False)}
 
 
 def _half_length(text):
@@ -233,8 +234,6 @@ def _run_shocktube(args):
         "source_factor", "alpha_init", "alpha_star", "integrator", "timestepping", "courant",
         "threads", "checkpoint_dir", "checkpoint_every")}
     params["progress"] = sys.stderr.isatty() if args.progress is None else args.progress
-    if args.min_neighbours is not None and args.min_neighbours < 0:
-        p.error(f"--min-neighbours {args.min_neighbours}: must be an integer >= 0")
     for name in ("half_length", "force_factor", "min_neighbours"):
         if getattr(args, name) is not None:
             params[name] = getattr(args, name)
