@@ -30,6 +30,8 @@ def one_line_exit_2(result, named, tmp_path, keep=()):
     (["--half-length", "long"], "'long'"),
     (["--half-length", "-3"], "'-3'"),
     (["--half-length", "1"], "half_length=1"),  # refused by setup_shocktube (InputError)
+    (["--half-width", "0"], "--half-width 0"),
+    (["--half-width", "0.5"], "too narrow"),  # for the kernel at resolution 4
     (["--on-guard", "record"], "--on-guard record"),
     (["--history", "h.nc", "--checkpoint-dir", "ck"], "--checkpoint-dir"),
     (["--history", "h.txt"], "--history h.txt"),

@@ -114,6 +114,7 @@ _SHOCKTUBE_BOUNDS = {"alpha": (0.0, False), "beta": (0.0, False), "epsilon": (0.
                      "source_factor": (0.0, False),
                      "alpha_init": (0.0, False), "alpha_star": (0.0, False),
                      "courant": (0.0, True), "force_factor": (0.0, True),
+                     "half_width": (0.0, True),
                      "min_neighbours": (0, False)}
 
 
@@ -171,6 +172,10 @@ def _add_shocktube(subparsers):
                      help="the box is -L < x < L (default 4, the thesis's); 'auto': the "
                      "shortest L >= 4 keeping the inflow boundaries clear of the shock until "
                      "--t-end")
+    box.add_argument("--half-width", type=float, metavar="W",
+                     help="the periodic box is |y|, |z| < W (default 1, the thesis's); the "
+                     "lattices repeat in y and z, so 0.5 gives the same tube with a quarter "
+                     "of the particles at resolution >= 8")
     box.add_argument("--pressure-free", action=argparse.BooleanOptionalAction,
                      help="isothermal gas without pressure (with --alpha 0: free streaming, "
                      "the layer-count calibration of Section 2.4)")
@@ -234,7 +239,7 @@ def _run_shocktube(args):
         "source_factor", "alpha_init", "alpha_star", "integrator", "timestepping", "courant",
         "threads", "checkpoint_dir", "checkpoint_every")}
     params["progress"] = sys.stderr.isatty() if args.progress is None else args.progress
-    for name in ("half_length", "force_factor", "min_neighbours"):
+    for name in ("half_length", "half_width", "force_factor", "min_neighbours"):
         if getattr(args, name) is not None:
             params[name] = getattr(args, name)
     if args.pressure_free:

@@ -75,6 +75,26 @@ def test_neighbour_floor_stops_the_xsph_column_runaway():
     assert ds.attrs["sph_min_neighbours"] == MIN_NEIGHBOURS == 30  # the tubes' default
 
 
+@pytest.mark.parametrize("lattice", ["offset", "unaligned"])
+def test_narrow_box_repeats_the_thesis_box(lattice):
+    """The lattices of Fig 2.1 repeat with period d in y and z, so |y|, |z| < 1/2 (a quarter of
+    the particles) holds the same tube as the thesis's |y|, |z| < 1: aSPH at Mach 10,
+    resolution 8, the mean x, vx and alpha of every x-layer agree to 1e-6, and the density to
+    the h iteration's h_tolerance^2 = 1e-6 (the two boxes sum in different orders)."""
+    runs = {w: run_shocktube("asph", lattice, "isothermal", 5.0, 8, 0.06, half_width=w)
+            for w in (1.0, 0.5)}
+    assert runs[0.5].sizes["particle"] * 4 == runs[1.0].sizes["particle"]
+    assert runs[0.5].attrs["half_width"] == 0.5
+
+    def by_layer(ds, name):
+        return ds[name].groupby(ds.layer).mean().values
+
+    for name in ("x", "vx", "alpha", "rho"):
+        assert np.allclose(by_layer(runs[0.5], name), by_layer(runs[1.0], name),
+                           rtol=1e-6 if name != "rho" else 2e-6, atol=1e-9)
+    assert runs[1.0].alpha.values.max() > 0.2  # the shock has switched alpha on
+
+
 def test_snapshot_schema():
     ds = run_shocktube("axsph", "offset", "adiabatic", 2.0, 4, 0.1)
     for name in ("x", "y", "z", "vx", "vy", "vz", "mass", "rho", "h", "alpha", "u", "layer",
@@ -98,6 +118,8 @@ def test_snapshot_schema():
     (dict(resolution=1), "resolution"),
     (dict(epsilon=2.0), "epsilon"),
     (dict(alpha_ini=1.0), "alpha_ini"),
+    (dict(half_width=0.3), "whole number"),  # 2.4 spacings of 1/4
+    (dict(half_width=0.5), "too narrow"),    # at resolution 4, 2 SLACK h = 0.66 > 0.5
 ])
 def test_bad_input_is_refused_before_running(bad, match):
     args = dict(scheme="sph", lattice="cubic", eos="isothermal", v0=1.0, resolution=4, t_end=0.1)

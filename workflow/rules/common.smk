@@ -52,9 +52,9 @@ def cli_options(row):
 # Order of the columns, hence of the parts of each file name.
 SHOCKTUBE_KEYS = ["scheme", "lattice", "eos", "v0", "resolution", "t_end", "t_end_v0", "alpha",
                   "beta", "epsilon", "source_factor", "integrator", "timestepping", "courant",
-                  "force_factor", "half_length", "pressure_free", "min_neighbours"]
+                  "force_factor", "half_length", "half_width", "pressure_free", "min_neighbours"]
 SHOCKTUBE_FLOATS = ["v0", "t_end", "alpha", "beta", "epsilon", "source_factor", "courant",
-                    "force_factor"]
+                    "force_factor", "half_width"]
 SHOCKTUBE_SWEEPS = {
     sweep["name"]: sweep_paramspace(sweep, SHOCKTUBE_KEYS, SHOCKTUBE_FLOATS)
     for sweep in config["shocktube"]["sweeps"]
@@ -142,7 +142,7 @@ CH2_PRODUCTS = {
     "fig2_4": ("figures", "fig2_4", ["fig2.4"], [], ""),
     "fig2_5": ("figures", "fig2_5", ["table2.1"], ["fig2.5-long"], ""),
     "fig2_6": ("figures", "fig2_6", ["table2.1", "table2.4", "fig2.6"], [], ""),
-    "fig2_7": ("figures", "fig2_7", ["fig2.7"], [], ""),
+    "fig2_7": ("figures", "fig2_7", ["fig2.7"], ["fig2.7-coarse"], ""),
     "fig2_8": ("figures", "fig2_8", ["fig2.8"], [], ""),
     "fig2_9": ("figures", "fig2_9", ["fig2.9"], [], ""),
     "fig2_10": ("figures", "fig2_10", ["fig2.10"], [], ""),

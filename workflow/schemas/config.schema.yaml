@@ -659,6 +659,11 @@ $defs:
           oneOf:
             - {type: number, exclusiveMinimum: 0}
             - {const: auto}
+      half_width:
+        description: "periodic box half-width in y and z (default 1, the thesis's; 0.5: the same lattice, a quarter of the particles)"
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0}
       pressure_free:
         description: no pressure (with alpha 0, free streaming; Section 2.4 calibration)
         type: array

@@ -429,7 +429,8 @@ def speed_accuracy(snapshots, window):
         done = a.get("status", "completed") == "completed"
         rows.append({"scheme": a["scheme"], "integrator": a["sph_integrator"],
                      "resolution": a["resolution"], "v0": a["v0"], "mach": 2 * a["v0"],
-                     "time": a["time"], "n_particles": a["n_particles"],
+                     "time": a["time"], "half_width": a.get("half_width", 1.0),
+                     "n_particles": a["n_particles"],
                      "particle_updates": a["particle_updates"], "wall_time_s": a["wall_time_s"],
                      "cpu_time_s": a["cpu_time_s"], "threads": a["threads"],
                      "window": window, "l1": l1_density_error(ds, window) if done else np.nan,

@@ -15,6 +15,12 @@ t = (L - 6d - 2h) / (v0 c_s + v_shock); `boundary_clear_until` in the output say
 thesis's L = 4) that keeps them clear until t_end: the central evolution does not depend on L
 before that time, since the boundary layers carry exactly the inflow they replace.
 
+`half_width` (default the thesis's 1) narrows the box to |y|, |z| < w.  The lattices repeat
+with period d in y and z, so a narrow box holds the same tube with w^2 of the particles and
+only leaves out transverse modes longer than 2w.  At resolution 8, w = 1/2 gives 74 of the 80
+cells of Tables 2.1 and 2.4 exactly and 77 within a layer, for a quarter of the CPU
+(benchmarks/2026-12-21-ch2-failures/half_width).
+
 `run_shocktube_history` also records, at evenly spaced times, what Chapter 2 plots against time:
 the largest alpha (Figs 2.3, 2.5-2.7), the layers past x = 0 (Tables 2.1-2.4) and the density of
 the shocked gas.
@@ -34,6 +40,7 @@ from ..ics.lattice import LATTICES, colliding_flow_lattice
 from ..io import provenance, snapshot_dataset
 from ..parallel import set_threads
 from ..sph import Box, SCHEMES, Simulation, SPHParameters
+from ..sph.density import SLACK
 from ..sph.parameters import EOS_KINDS
 from ..sph.runner import run
 
@@ -100,11 +107,12 @@ def clear_half_length(eos, v0, resolution, t_end, gamma, hfact):
 
 
 def setup_shocktube(scheme, lattice, eos, v0, resolution, t_end, half_length=HALF_LENGTH,
-                    pressure_free=False, **sph_options):
+                    pressure_free=False, half_width=HALF_WIDTH, **sph_options):
     """The Simulation of a colliding-flow test, plus the per-particle layer and stream labels.
 
-    half_length="auto" picks `clear_half_length`; pressure_free=True (isothermal only) gives the
-    gas a negligible sound speed, so that with alpha = 0 the streams stream freely (the
+    half_length="auto" picks `clear_half_length`; half_width (default the thesis's 1) is the
+    periodic half-width in y and z (`check_half_width`); pressure_free=True (isothermal only)
+    gives the gas a negligible sound speed, so that with alpha = 0 the streams stream freely (the
     calibration of Section 2.4); velocities stay in units of the nominal c_s = 1.  The labels
     include the half-length used.
     """
@@ -129,15 +137,16 @@ def setup_shocktube(scheme, lattice, eos, v0, resolution, t_end, half_length=HAL
     _check("half_length", half_length, abs(layers - round(layers)) < 1e-9,
            f"half_length x resolution must be a whole number (each stream holds whole layers "
            f"of spacing 1/{resolution}, none starting on x = 0)")
-    pos, labels = shocktube_lattice(lattice, resolution, half_length)
+    check_half_width(half_width, resolution, params.hfact)
+    pos, labels = shocktube_lattice(lattice, resolution, half_length, half_width)
     stream, boundary = labels["stream"], labels["boundary"] == 1
     d = 1.0 / resolution
     n = pos.shape[0]
     cs0 = sound_speed(eos, params.gamma)
     vel = np.zeros((n, 3))
     vel[:, 0] = stream * v0 * cs0
-    box = Box(("open", "periodic", "periodic"), (-half_length, -HALF_WIDTH, -HALF_WIDTH),
-              (half_length, HALF_WIDTH, HALF_WIDTH))
+    box = Box(("open", "periodic", "periodic"), (-half_length, -half_width, -half_width),
+              (half_length, half_width, half_width))
     eos_kw = ({"cs": PRESSURE_FREE_CS if pressure_free else 1.0} if eos == "isothermal"
               else {"u": 1.0 / (params.gamma - 1.0)})  # p0 = rho0 = 1
     sim = Simulation(pos, vel, np.full(n, d ** 3), params, box=box, h=params.hfact * d,
@@ -145,12 +154,29 @@ def setup_shocktube(scheme, lattice, eos, v0, resolution, t_end, half_length=HAL
     return sim, {**labels, "half_length": float(half_length)}
 
 
-def shocktube_lattice(lattice, resolution, half_length):
-    """Initial positions (N, 3) in -L < x < L, |y|, |z| < 1 and the labels `layer`, `stream`
+def check_half_width(half_width, resolution, hfact):
+    """Refuse a y-z half-width w whose box 2w does not hold whole spacings d (the lattices of
+    Fig 2.1 repeat with period d in y and z) or whose periodic box is too narrow for the
+    kernel: the engine needs 2 SLACK h < w (`Box.max_search_radius`), here with h = 1.25 hfact d,
+    since the outermost layers of the open x ends hold at most half a kernel's neighbours and
+    their h grows by up to 2^(1/3) (by 1.09 at resolution 8)."""
+    _check("half_width", half_width, isinstance(half_width, (int, float)) and half_width > 0
+           and math.isfinite(half_width), "must be a positive number")
+    cells = 2.0 * half_width * resolution
+    _check("half_width", half_width, abs(cells - round(cells)) < 1e-9,
+           f"2 x half_width x resolution must be a whole number (the box holds whole lattice "
+           f"cells of spacing 1/{resolution})")
+    need = 1.25 * 2.0 * SLACK * hfact / resolution
+    _check("half_width", half_width, half_width > need,
+           f"too narrow for the kernel at resolution {resolution}: must exceed {need:.3g}")
+
+
+def shocktube_lattice(lattice, resolution, half_length, half_width=HALF_WIDTH):
+    """Initial positions (N, 3) in -L < x < L, |y|, |z| < w and the labels `layer`, `stream`
     (+1 at x < 0) and `boundary` (1 in the outer `BOUNDARY_LAYERS` layers of each end)."""
     try:
         pos, layer = colliding_flow_lattice(lattice, resolution, (-half_length, half_length),
-                                            (-HALF_WIDTH, HALF_WIDTH), (-HALF_WIDTH, HALF_WIDTH))
+                                            (-half_width, half_width), (-half_width, half_width))
     except ValueError as exc:
         raise InputError(str(exc)) from None
     n_layers = layer.max() + 1
@@ -167,7 +193,8 @@ def run_shocktube(scheme, lattice, eos, v0, resolution, t_end, alpha=None, beta=
 
     The named options and any further `SPHParameters` field in `sph_options` (alpha_init,
     alpha_star, pressure_switch, ...) override the thesis defaults; None keeps them.
-    `half_length` is a number or "auto" (`clear_half_length`); `pressure_free=True` removes the
+    `half_length` is a number or "auto" (`clear_half_length`), `half_width=w` narrows the
+    periodic y-z box to |y|, |z| < w (`check_half_width`); `pressure_free=True` removes the
     pressure (`setup_shocktube`).  With a `checkpoint_dir` the run checkpoints every
     `checkpoint_every` wall seconds and resumes from a checkpoint found there.
 
@@ -276,14 +303,16 @@ def _run(scheme, lattice, eos, v0, resolution, t_end, threads, progress, half_le
         raise InputError("checkpoint_dir: a run that records a history cannot resume from a "
                          "checkpoint (its history would be incomplete)")
     pressure_free = bool(sph_options.pop("pressure_free", False))
+    half_width = sph_options.pop("half_width", HALF_WIDTH)
     initial, labels = setup_shocktube(scheme, lattice, eos, v0, resolution, t_end,
                                       half_length=half_length, pressure_free=pressure_free,
-                                      **sph_options)
+                                      half_width=half_width, **sph_options)
     half_length = labels.pop("half_length")
     p = initial.params
     config = {"experiment": "shocktube", "scheme": scheme, "lattice": lattice, "eos": eos,
               "v0": float(v0), "resolution": int(resolution), "t_end": float(t_end),
-              "half_length": half_length, "boundary_layers": BOUNDARY_LAYERS,
+              "half_length": half_length, "half_width": float(half_width),
+              "boundary_layers": BOUNDARY_LAYERS,
               "pressure_free": pressure_free, "sph": p.as_dict()}
     cs0 = sound_speed(eos, p.gamma)
     history = (_History(labels, t_end, samples, shock_state(eos, v0, p.gamma)["v_shock"] * cs0)
@@ -322,7 +351,7 @@ def _run(scheme, lattice, eos, v0, resolution, t_end, threads, progress, half_le
     attrs = {"experiment": "shocktube", "thesis_section": "2.3", "scheme": scheme,
              "lattice": lattice, "eos": eos, "v0": float(v0), "mach": 2.0 * float(v0),
              "resolution": int(resolution), "t_end": float(t_end),
-             "half_length": half_length, "half_width": HALF_WIDTH,
+             "half_length": half_length, "half_width": float(half_width),
              "boundary_layers": BOUNDARY_LAYERS, "pressure_free": int(pressure_free),
              "boundary_clear_until": float(clear), "sound_speed": cs0,
              "n_particles": sim.n, "n_evaluations": sim.n_evaluations,

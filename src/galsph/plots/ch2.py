@@ -29,7 +29,14 @@ def _caption(fig, text):
 
 
 def _resolutions(datasets):
-    return ", ".join(str(r) for r in sorted({int(d.attrs["resolution"]) for d in datasets}))
+    """The runs' resolutions, and their y-z box where it is narrower than the thesis's."""
+    text = ", ".join(str(r) for r in sorted({int(d.attrs["resolution"]) for d in datasets}))
+    narrow = sorted({(float(d.attrs["half_width"]), int(d.attrs["resolution"]))
+                     for d in datasets if float(d.attrs.get("half_width", 1.0)) != 1.0})
+    if narrow:
+        boxes = "; ".join(f"|y|, |z| < {w:g} at {r}" for w, r in narrow)
+        text += f" (periodic box {boxes}: the same repeating lattice)"
+    return text
 
 
 def _one(datasets, what, **match):
