@@ -1,58 +1,75 @@
-# The default configuration: the whole reproduction sized for 2 cores, 436 jobs; 414 took 48
-# minutes before the zooms of Fig 6.7, the zoom convergence and Chapter 2's failure map and
-# neighbour-floor runs, which add about 10 (estimated; see the README).
+# The default configuration: the whole reproduction sized for 2 cores, 433 jobs; 414 took 48
+# minutes before the zooms of Fig 6.7, the zoom convergence and Chapter 2 at the thesis's
+# resolutions, which add about 26 (estimated, about 74 in all; see the README).
 profile: default
 # Shock tubes: every table and figure of thesis Chapter 2 (Sections 2.3-2.5) and the studies
-# past it, in about 19 minutes on 2 cores. Every key of a sweep but `name` lists values; the
-# sweep runs every combination. All keys: workflow/schemas/config.schema.yaml.
-# Lower resolutions than the thesis's (config/thesis.yaml has those): the penetration tables
-# and the alpha histories at 4 particles per unit length (thesis 8; the free-streaming count
-# is then 8 and 16 layers at 2/v0 and 4/v0, compare fractions), Figs 2.2-2.4, 2.8, 2.10, 2.11
-# at 6 (thesis 8, 11), Fig 2.7 at 4-7 (thesis 6-12), Fig 2.9 at 8 (thesis 11), the speed
-# charts at 4-6. Every tube holds h to at least 30 neighbours (experiments.shocktube
+# past it. Every key of a sweep but `name` lists values; the sweep runs every combination. All
+# keys: workflow/schemas/config.schema.yaml.
+# At the thesis's resolutions (8 particles per unit length for Section 2.4 and Figs 2.2-2.6,
+# 11 for Figs 2.8-2.11, 6-12 for Fig 2.7) on a quarter of its cross-section: `half_width: [0.5]`
+# is the periodic box |y|, |z| < 0.5 where the thesis has 1. The lattices of Fig 2.1 repeat
+# with period 1/resolution in y and z, so the narrow box holds the same tube: at resolution 8
+# it gives 74 of the 80 cells of Tables 2.1 and 2.4 exactly and 77 within a layer, for 3.9
+# times less CPU (benchmarks/2026-12-21-ch2-failures/half_width; the 3 others are cells that
+# a 1e-6 d displacement of the lattice moves further in either box). config/thesis.yaml keeps
+# the thesis's box.
+# Resolution 4 stays where it serves a chart across resolutions (Fig 2.7, the speed charts, the
+# Courant limits). Every tube holds h to at least 30 neighbours (experiments.shocktube
 # MIN_NEIGHBOURS; without it XSPH's Mach 20 gas, compressed in x only, stacks into columns and
 # runs away to 28 times the analytic density: fig2.9-eq27 below).
 shocktube:
   threads: 1
   sweeps:
     - {name: calibration, scheme: [sph], lattice: [offset], eos: [isothermal], v0: [1],
-       resolution: [4], t_end_v0: [4], alpha: [0], half_length: [auto], pressure_free: [true]}
+       resolution: [8], t_end_v0: [4], alpha: [0], half_length: [auto], half_width: [0.5],
+       pressure_free: [true]}
     - {name: table2.1, scheme: [sph, xsph, asph, axsph], lattice: [offset], eos: [isothermal],
-       v0: [1, 2, 5, 10, 20], resolution: [4], t_end_v0: [4], half_length: [auto]}
+       v0: [1, 2, 5, 10, 20], resolution: [8], t_end_v0: [4], half_length: [auto],
+       half_width: [0.5]}
     - {name: table2.4, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
-       eos: [isothermal], v0: [1, 2, 5, 10, 20], resolution: [4], t_end_v0: [4],
-       half_length: [auto]}
+       eos: [isothermal], v0: [1, 2, 5, 10, 20], resolution: [8], t_end_v0: [4],
+       half_length: [auto], half_width: [0.5]}
     - {name: table2.2, scheme: [asph, axsph], lattice: [offset], eos: [isothermal], v0: [5],
-       resolution: [4], t_end_v0: [4], source_factor: [1, 2, 4, 10], half_length: [auto]}
+       resolution: [8], t_end_v0: [4], source_factor: [1, 2, 4, 10], half_length: [auto],
+       half_width: [0.5]}
     - {name: table2.3, scheme: [xsph], lattice: [offset], eos: [isothermal], v0: [1, 5],
-       resolution: [4], t_end_v0: [2], alpha: [0, 1],
-       epsilon: [0.0, 0.2, 0.4, 0.6, 0.8, 1.0], half_length: [auto]}
+       resolution: [8], t_end_v0: [2], alpha: [0, 1],
+       epsilon: [0.0, 0.2, 0.4, 0.6, 0.8, 1.0], half_length: [auto], half_width: [0.5]}
+    # Table 2.1 carried on to Mach 80 (results/figures/ch2_penetration_mach.png)
     - {name: mach-scan, scheme: [sph, xsph, asph, axsph], lattice: [offset],
-       eos: [isothermal], v0: [30, 40], resolution: [4], t_end_v0: [4], half_length: [auto]}
+       eos: [isothermal], v0: [40], resolution: [8], t_end_v0: [4], half_length: [auto],
+       half_width: [0.5]}
     - {name: fig2.2-alpha0, scheme: [sph, xsph], lattice: [offset], eos: [isothermal], v0: [1],
-       resolution: [6], t_end: [1], alpha: [0], epsilon: [1.0]}
+       resolution: [8], t_end: [1], alpha: [0], epsilon: [1.0], half_width: [0.5]}
     - {name: fig2.2-alpha1, scheme: [sph, asph], lattice: [offset], eos: [isothermal], v0: [1],
-       resolution: [6], t_end: [1]}
+       resolution: [8], t_end: [1], half_width: [0.5]}
     - {name: fig2.4, scheme: [xsph], lattice: [offset], eos: [isothermal], v0: [5],
-       resolution: [6], t_end_v0: [2]}
+       resolution: [8], t_end_v0: [2], half_width: [0.5]}
     - {name: fig2.5-long, scheme: [asph, axsph], lattice: [offset], eos: [isothermal], v0: [20],
-       resolution: [4], t_end_v0: [8], half_length: [auto]}
+       resolution: [8], t_end_v0: [8], half_length: [auto], half_width: [0.5]}
     - {name: fig2.6, scheme: [asph], lattice: [cubic], eos: [isothermal], v0: [5],
-       resolution: [4], t_end_v0: [4], half_length: [auto]}
+       resolution: [8], t_end_v0: [4], half_length: [auto], half_width: [0.5]}
+    # Fig 2.7 at the thesis's 8-12 in the narrow box, and at 4 and 6 (too coarse for it) in the
+    # thesis's
     - {name: fig2.7, scheme: [asph], lattice: [unaligned], eos: [isothermal], v0: [5],
-       resolution: [4, 5, 6, 7], t_end_v0: [4], half_length: [auto]}
+       resolution: [8, 10, 12], t_end_v0: [4], half_length: [auto], half_width: [0.5]}
+    - {name: fig2.7-coarse, scheme: [asph], lattice: [unaligned], eos: [isothermal], v0: [5],
+       resolution: [4, 6], t_end_v0: [4], half_length: [auto]}
     - {name: fig2.8, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
-       eos: [isothermal], v0: [1], resolution: [6], t_end: [1]}
+       eos: [isothermal], v0: [1], resolution: [11], t_end: [1], half_width: [0.5]}
     - {name: fig2.9, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
-       eos: [isothermal], v0: [10], resolution: [8], t_end: [0.25]}
+       eos: [isothermal], v0: [10], resolution: [11], t_end: [0.25], half_width: [0.5]}
     # Fig 2.9 again with eq 2.7's h alone, without the tubes' floor of 30 neighbours
     # (results/figures/ch2_neighbour_floor.png)
     - {name: fig2.9-eq27, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
-       eos: [isothermal], v0: [10], resolution: [8], t_end: [0.25], min_neighbours: [0]}
+       eos: [isothermal], v0: [10], resolution: [11], t_end: [0.25], min_neighbours: [0],
+       half_width: [0.5]}
     - {name: fig2.10, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
-       eos: [adiabatic], v0: [1], resolution: [6], t_end: [1]}
+       eos: [adiabatic], v0: [1], resolution: [11], t_end: [1], half_width: [0.5]}
     - {name: fig2.11, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
-       eos: [adiabatic], v0: [10], resolution: [6], t_end: [0.1]}
+       eos: [adiabatic], v0: [10], resolution: [11], t_end: [0.1], half_width: [0.5]}
+    # cost against accuracy in the thesis's box up to resolution 6 (the wall times of a
+    # narrow box would not compare); config/thesis.yaml goes to 8 and 12
     - {name: speed-mach2, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
        eos: [isothermal], v0: [1], resolution: [4, 5, 6], t_end: [1],
        integrator: [rk2, leapfrog], half_length: [auto]}
@@ -60,9 +77,10 @@ shocktube:
        eos: [isothermal], v0: [10], resolution: [4, 5, 6], t_end: [0.25],
        integrator: [rk2, leapfrog], half_length: [auto]}
     # where each code fails (results/figures/ch2_failure_map.png): Mach 80 beside the Table 2.4
-    # runs (Mach 2-40), resolution 4 only in the hour; config/thesis.yaml maps resolutions 4-12
+    # runs (Mach 2-40), at resolution 8; config/thesis.yaml maps resolutions 4-12
     - {name: failure-map, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
-       eos: [isothermal], v0: [40], resolution: [4], t_end_v0: [4], half_length: [auto]}
+       eos: [isothermal], v0: [40], resolution: [8], t_end_v0: [4], half_length: [auto],
+       half_width: [0.5]}
     - {name: courant, scheme: [sph], lattice: [unaligned], eos: [isothermal], v0: [10],
        resolution: [4], t_end: [0.25], integrator: [rk2, leapfrog],
        courant: [0.3, 0.6, 1.2, 2.4, 4.8], force_factor: [0.25, 1000]}
