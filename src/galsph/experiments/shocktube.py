@@ -157,16 +157,16 @@ def setup_shocktube(scheme, lattice, eos, v0, resolution, t_end, half_length=HAL
 def check_half_width(half_width, resolution, hfact):
     """Refuse a y-z half-width w whose box 2w does not hold whole spacings d (the lattices of
     Fig 2.1 repeat with period d in y and z) or whose periodic box is too narrow for the
-    kernel: the engine needs 2 SLACK h < w (`Box.max_search_radius`), here with h = 1.25 hfact d,
-    since the outermost layers of the open x ends hold at most half a kernel's neighbours and
-    their h grows by up to 2^(1/3) (by 1.09 at resolution 8)."""
+    kernel: the engine needs 2 SLACK h < w (`Box.max_search_radius`), here with h = 2^(1/3)
+    hfact d, since the outermost layers of the open x ends hold at most half a kernel's
+    neighbours and their h grows by up to 2^(1/3) (by 1.09 at resolution 8)."""
     _check("half_width", half_width, isinstance(half_width, (int, float)) and half_width > 0
            and math.isfinite(half_width), "must be a positive number")
     cells = 2.0 * half_width * resolution
     _check("half_width", half_width, abs(cells - round(cells)) < 1e-9,
            f"2 x half_width x resolution must be a whole number (the box holds whole lattice "
            f"cells of spacing 1/{resolution})")
-    need = 1.25 * 2.0 * SLACK * hfact / resolution
+    need = 2.0 ** (1.0 / 3.0) * 2.0 * SLACK * hfact / resolution
     _check("half_width", half_width, half_width > need,
            f"too narrow for the kernel at resolution {resolution}: must exceed {need:.3g}")
 

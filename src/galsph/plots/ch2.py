@@ -31,11 +31,12 @@ def _caption(fig, text):
 def _resolutions(datasets):
     """The runs' resolutions, and their y-z box where it is narrower than the thesis's."""
     text = ", ".join(str(r) for r in sorted({int(d.attrs["resolution"]) for d in datasets}))
-    narrow = sorted({(float(d.attrs["half_width"]), int(d.attrs["resolution"]))
-                     for d in datasets if float(d.attrs.get("half_width", 1.0)) != 1.0})
+    boxes = {(float(d.attrs.get("half_width", 1.0)), int(d.attrs["resolution"]))
+             for d in datasets}
+    narrow = sorted((w, r) for w, r in boxes if w != 1.0)
     if narrow:
-        boxes = "; ".join(f"|y|, |z| < {w:g} at {r}" for w, r in narrow)
-        text += f" (periodic box {boxes}: the same repeating lattice)"
+        where = "; ".join(f"|y|, |z| < {w:g} at {r}" for w, r in narrow)
+        text += f" (periodic box {where}: the same repeating lattice)"
     return text
 
 
