@@ -185,7 +185,9 @@ def test_second_process_on_the_same_folder_is_refused(ics, straight, tmp_path):
     first = start(ics, out)
     lock = out / "checkpoints" / "lock"
     deadline = time.monotonic() + 120
-    while not lock.exists() and first.poll() is None and time.monotonic() < deadline:
+    # the lock file appears at open(), before flock and the pid are in it: wait for the pid
+    while (not (lock.exists() and lock.read_text().strip()) and first.poll() is None
+           and time.monotonic() < deadline):
         time.sleep(0.001)
     first.send_signal(signal.SIGSTOP)  # hold the first run while the second tries
     try:
