@@ -85,7 +85,7 @@ def test_h_solve_from_a_flat_start_converges():
     h0, r = data[0], data[1:]
     n = r.size
     h, rho, _, nn, status = _solve_h(1.0, h0, np.inf, n, r, np.ones(n), np.zeros(n),
-                                     np.empty((3, n)), 3, 1.2, 1e-3, 0)
+                                     np.empty((3, n)), 3, 1.2, 1e-3, 0, False)
     assert status == OK
     rho_sum = kernel_array(np.concatenate([[0.0], r]), h, 3).sum()
     assert rho == pytest.approx(rho_sum, rel=1e-4)
@@ -114,8 +114,8 @@ def test_neighbour_floor_holds_h_at_the_lateral_spacing():
     r = _column_neighbours()
     n = r.size
     args = (n, r, np.ones(n), np.zeros(n), np.empty((3, n)), 3, 1.2, 1e-3)
-    h0, rho0, _, nn0, st0 = _solve_h(1.0, 0.05, np.inf, *args, 0)
-    h1, rho1, _, nn1, st1 = _solve_h(1.0, 0.05, np.inf, *args, 50)
+    h0, rho0, _, nn0, st0 = _solve_h(1.0, 0.05, np.inf, *args, 0, False)
+    h1, rho1, _, nn1, st1 = _solve_h(1.0, 0.05, np.inf, *args, 50, False)
     assert st0 == st1 == OK
     assert 2.0 * h0 < 0.125 and nn0 < 50  # within its own column
     assert nn1 >= 50 and nn1 == np.count_nonzero(r < 2.0 * h1)
@@ -127,5 +127,33 @@ def test_neighbour_floor_holds_h_at_the_lateral_spacing():
     assert abs(np.log(rho1 / mean)) < abs(np.log(rho0 / mean))
     assert 0.5 < rho1 / mean < 2.0 < rho0 / mean
     # a floor below the count eq 2.7 already has changes nothing
-    assert _solve_h(1.0, 0.05, np.inf, *args, nn0) == (h0, rho0, *_solve_h(
-        1.0, 0.05, np.inf, *args, 0)[2:])
+    assert _solve_h(1.0, 0.05, np.inf, *args, nn0, False) == (h0, rho0, *_solve_h(
+        1.0, 0.05, np.inf, *args, 0, False)[2:])
+
+
+@pytest.mark.parametrize("squeeze", [1.0, 0.3, 0.1, 0.01])
+def test_floor_shortcut_gives_the_newton_answer(squeeze):
+    """A particle the floor held at its last solve skips the Newton iterations where the floor
+    certainly binds (`_floor_certain`).  Neighbours at random in a cube of side 1/2 squeezed in
+    x by `squeeze`: for every floor from 1 to 150 neighbours and every starting h the answer is
+    the full solve's, to the bit, and the shortcut is taken where, and only where, eq 2.7's
+    root lies below FLOOR_MARGIN times the floor's h."""
+    from galsph.sph.density import FLOOR_MARGIN, _floor_certain, _solve_h
+
+    rng = np.random.default_rng(3)
+    pts = rng.uniform(-0.25, 0.25, (400, 3)) * (squeeze, 1.0, 1.0)
+    r = np.linalg.norm(pts, axis=1)
+    n = r.size
+    fm = np.full(n, 1.0 / 64.0)  # a particle per 1/64 of the cube before the squeeze
+    fdvdx = rng.normal(size=n)
+    args = (n, r, fm, fdvdx, np.empty((3, n)), 3, 1.2, 1e-3)
+    mi = 1.0 / 64.0
+    h27 = _solve_h(mi, 0.05, np.inf, *args, 0, False)[0]
+    taken = certain = 0
+    for n_min in range(1, 151):
+        for h_start in (0.02, 0.05, 0.1, 0.2):
+            full = _solve_h(mi, h_start, np.inf, *args, n_min, False)
+            assert _solve_h(mi, h_start, np.inf, *args, n_min, True) == full
+        taken += _floor_certain(mi, np.inf, n, r, fm, 3, 1.2, 1e-3, n_min, np.empty(n)) > 0
+        certain += h27 < FLOOR_MARGIN * 0.5 * np.sort(r)[n_min - 1]
+    assert taken == certain and 0 < taken < 150

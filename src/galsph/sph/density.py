@@ -24,6 +24,8 @@ from .neighbours import (BLOCK, CHUNKS, candidate_count, collect_grow, compact, 
 # h may grow by this factor over its predicted value without a new neighbour walk
 SLACK = 1.1
 MAX_ITERATIONS = 60
+# the floor certainly binds when eq 2.7's root lies below this fraction of the floor's h
+FLOOR_MARGIN = 0.9
 
 OK, NEED_WIDER, FAILED = 0, 1, 2
 
@@ -65,7 +67,56 @@ def _prepare(x, v, m, i, n, sel, buf, pj, r2, fr, fm, fdvdx):
 
 
 @njit(cache=True, error_model="numpy")
-def _floor_h(mi, h, rlim, n, fr, fm, fdvdx, ndim, n_min):
+def _nth_smallest(values, n, k, scratch):
+    """The k-th smallest (from 0) of values[:n], by quickselect on a copy in `scratch`."""
+    for i in range(n):
+        scratch[i] = values[i]
+    lo, hi = 0, n - 1
+    while lo < hi:
+        pivot = scratch[(lo + hi) // 2]
+        i, j = lo, hi
+        while i <= j:
+            while scratch[i] < pivot:
+                i += 1
+            while scratch[j] > pivot:
+                j -= 1
+            if i <= j:
+                scratch[i], scratch[j] = scratch[j], scratch[i]
+                i += 1
+                j -= 1
+        if k <= j:
+            hi = j
+        elif k >= i:
+            lo = i
+        else:
+            break
+    return scratch[k]
+
+
+@njit(cache=True, error_model="numpy")
+def _floor_radius(n, fr, n_min, scratch):
+    """The floor's h: just past half the distance of the n_min-th nearest candidate."""
+    return 0.5 * _nth_smallest(fr, n, n_min - 1, scratch) * (1.0 + 1e-9)
+
+
+@njit(cache=True, error_model="numpy")
+def _floor_sum(mi, hf, n, fr, fm, fdvdx, ndim):
+    """rho, div v and the neighbour count of the sum (eq 2.5) at h = hf."""
+    hinv = 1.0 / hf
+    wnorm = sigma(ndim) * hinv ** ndim
+    rho_s = mi * wnorm
+    dv = 0.0
+    nn = 0
+    for k in range(n):
+        q = fr[k] * hinv
+        rho_s += fm[k] * wnorm * w_q(q)
+        dv += fm[k] * fdvdx[k] * wnorm * hinv * dw_q(q)
+        nn += fr[k] < 2.0 * hf
+    return rho_s, dv / rho_s, nn
+
+
+@njit(cache=True, error_model="numpy")
+def _floor_h(mi, h, rlim, n, fr, fm, fdvdx, ndim, n_min, scratch):
     """The neighbour-number floor: if fewer than n_min neighbours lie within 2h, widen h to
     just past the n_min-th nearest and take rho and div v from the sum at that h (eq 2.5), not
     from eq 2.7.  Returns (h, rho, div v, neighbour count, status) like `_solve_h`, or h < 0
@@ -77,24 +128,39 @@ def _floor_h(mi, h, rlim, n, fr, fm, fdvdx, ndim, n_min):
         return -1.0, 0.0, 0.0, 0, OK
     if n < n_min:
         return 0.5 * rlim * SLACK, 0.0, 0.0, 0, NEED_WIDER
-    hf = 0.5 * np.sort(fr[:n])[n_min - 1] * (1.0 + 1e-9)
+    hf = _floor_radius(n, fr, n_min, scratch)
     if 2.0 * hf > rlim:
         return hf, 0.0, 0.0, 0, NEED_WIDER
-    hinv = 1.0 / hf
-    wnorm = sigma(ndim) * hinv ** ndim
-    rho_s = mi * wnorm
-    dv = 0.0
-    nn = 0
-    for k in range(n):
-        q = fr[k] * hinv
-        rho_s += fm[k] * wnorm * w_q(q)
-        dv += fm[k] * fdvdx[k] * wnorm * hinv * dw_q(q)
-        nn += fr[k] < 2.0 * hf
-    return hf, rho_s, dv / rho_s, nn, OK
+    rho_s, dv, nn = _floor_sum(mi, hf, n, fr, fm, fdvdx, ndim)
+    return hf, rho_s, dv, nn, OK
 
 
 @njit(cache=True, error_model="numpy")
-def _solve_h(mi, h, rlim, n, fr, fm, fdvdx, terms, ndim, hfact, tol, n_min):
+def _floor_certain(mi, rlim, n, fr, fm, ndim, hfact, tol, n_min, scratch):
+    """The floor's h where it certainly binds, else -1 (a shortcut for particles the floor held
+    at their last solve, whose predicted h is then far from eq 2.7's root).
+
+    h^d rho_sum(h) grows with h, so f(h) = rho_sum(h) - m (hfact/h)^d changes sign once, at
+    eq 2.7's root: f(FLOOR_MARGIN h_floor) > 0 puts the root, and the Newton solution within tol
+    of it, below FLOOR_MARGIN h_floor, where fewer than n_min candidates lie within 2h.  The
+    floor then binds and `_solve_h` would return the floor's sum at h_floor: skip its Newton
+    iterations.
+    """
+    if n < n_min or tol > 0.1 * (1.0 - FLOOR_MARGIN):
+        return -1.0
+    hf = _floor_radius(n, fr, n_min, scratch)
+    if 2.0 * hf > rlim:
+        return -1.0
+    hinv = 1.0 / (FLOOR_MARGIN * hf)
+    wnorm = sigma(ndim) * hinv ** ndim
+    rho_s = mi * wnorm
+    for k in range(n):
+        rho_s += fm[k] * wnorm * w_q(fr[k] * hinv)
+    return hf if rho_s > mi * (hfact * hinv) ** ndim else -1.0
+
+
+@njit(cache=True, error_model="numpy")
+def _solve_h(mi, h, rlim, n, fr, fm, fdvdx, terms, ndim, hfact, tol, n_min, floored):
     """Newton-bisection solution of rho(h) = m (hfact/h)^d over a filtered candidate list
     (separations fr, masses fm, (v_j - v_i).(r_i - r_j)/r in fdvdx; `terms` is (3, >= n)
     scratch).
@@ -110,8 +176,15 @@ def _solve_h(mi, h, rlim, n, fr, fm, fdvdx, terms, ndim, hfact, tol, n_min):
     `tol` h; the density is then m (hfact/h)^d at the new h, which equals the summation
     (eq 2.5) to O(tol^2).  Returns (h, rho, div v, neighbour count, status); status NEED_WIDER
     means the support 2h would pass `rlim`, the radius the candidate list is complete to.
-    With n_min > 0 a converged h is then held to at least n_min neighbours (`_floor_h`).
+    With n_min > 0 a converged h is then held to at least n_min neighbours (`_floor_h`);
+    `floored` says the floor held h at the particle's last solve, and the solve first tries
+    `_floor_certain`, which gives the same answer without the iterations.
     """
+    if n_min > 0 and floored:
+        hf = _floor_certain(mi, rlim, n, fr, fm, ndim, hfact, tol, n_min, terms[0])
+        if hf > 0.0:
+            rho_s, dv, nn = _floor_sum(mi, hf, n, fr, fm, fdvdx, ndim)
+            return hf, rho_s, dv, nn, OK
     hlo = 0.0
     hhi = np.inf
     norm = sigma(ndim)
@@ -155,9 +228,9 @@ def _solve_h(mi, h, rlim, n, fr, fm, fdvdx, terms, ndim, hfact, tol, n_min):
             hn = 0.5 * (hlo + hhi) if hhi < np.inf else 1.5 * h
         if abs(hn - h) <= tol * h:
             if n_min > 0:
-                floored = _floor_h(mi, hn, rlim, n, fr, fm, fdvdx, ndim, n_min)
-                if floored[0] > 0.0:
-                    return floored
+                held = _floor_h(mi, hn, rlim, n, fr, fm, fdvdx, ndim, n_min, terms[0])
+                if held[0] > 0.0:
+                    return held
             return hn, mi * (hfact / hn) ** ndim, dv / rho_s, nn, OK
         h = hn
     return h, 0.0, 0.0, 0, FAILED
@@ -220,15 +293,17 @@ def density_pass(leaves, active, slice_offsets, slices, depth, start, end, box_l
                     self_pos = own + i - start[k]
                     n = _gather_set(x, i, reach, self_pos, nb, buf, r2, keep, sel)
                     _prepare(x, v, m, i, n, sel, buf, pj, r2, fr, fm, fdvdx)
+                    floored = excess[i] != 0.0
                     hi_, rho_i, dv, nn, st = _solve_h(m[i], h0, reach, n, fr, fm, fdvdx, terms,
-                                                       ndim, hfact, tol, n_min)
+                                                       ndim, hfact, tol, n_min, floored)
                     if st == NEED_WIDER and reach < rwalk:
                         # h outgrew its own slack: try again with all of the leaf's candidates
                         wide = 2.0 * (rwalk / (2.0 * h0)) * h0
                         n = _gather_set(x, i, wide, self_pos, nb, buf, r2, keep, sel)
                         _prepare(x, v, m, i, n, sel, buf, pj, r2, fr, fm, fdvdx)
                         hi_, rho_i, dv, nn, st = _solve_h(m[i], hi_, rwalk, n, fr, fm, fdvdx,
-                                                           terms, ndim, hfact, tol, n_min)
+                                                           terms, ndim, hfact, tol, n_min,
+                                                           floored)
                     _store(i, hi_, rho_i, dv, nn, st, h, rho, divv, nneigh, status, n_min, m,
                            ndim, hfact, excess)
 
@@ -257,7 +332,7 @@ def density_wider(idx, margin, x, v, m, h, rho, divv, nneigh, status, excess, de
             n = _gather_set(x, i, reach, self_pos, nb, buf, r2, keep, sel)
             _prepare(x, v, m, i, n, sel, buf, pj, r2, fr, fm, fdvdx)
             hi_, rho_i, dv, nn, st = _solve_h(m[i], h0, reach, n, fr, fm, fdvdx, terms, ndim,
-                                               hfact, tol, n_min)
+                                               hfact, tol, n_min, excess[i] != 0.0)
             _store(i, hi_, rho_i, dv, nn, st, h, rho, divv, nneigh, status, n_min, m, ndim,
                    hfact, excess)
             if st != NEED_WIDER:
