@@ -2,7 +2,8 @@
 import numpy as np
 import pytest
 
-from galsph.analysis.dispersion import (dispersion_curve, fit_slope, multiple_collision_dispersion,
+from galsph.analysis.dispersion import (dispersion_curve, fit_slope, gaussian_field_dispersion,
+                                        gaussian_velocity_field, multiple_collision_dispersion,
                                         overlap_centre, region_dispersions, two_clump_dispersion,
                                         two_clump_monte_carlo)
 from galsph.sph import Box
@@ -115,3 +116,45 @@ def test_bad_analytic_input():
 def test_no_shocked_gas_gives_an_empty_curve(cloud):
     c = dispersion_curve(cloud[:0], np.zeros((0, 3)), 1.0, np.zeros(0), 0.0, [0.1, 0.2])
     assert c["n_shocked"] == 0 and np.all(np.isnan(c["sigma"])) and c["sigma"].shape == (2, 3)
+
+
+@pytest.fixture(scope="module")
+def synthetic():
+    """20000 particles at random in a periodic unit cube carrying a Gaussian random velocity
+    field with sigma(r) ~ r^0.5 (`gaussian_velocity_field`); h as an SPH run of that N has."""
+    n = 20000
+    x = np.random.default_rng(1).uniform(0.0, 1.0, (n, 3))
+    box = Box(("periodic",) * 3, (0.0,) * 3, (1.0,) * 3)
+    h = 1.2 * n ** (-1.0 / 3.0)
+    sizes = np.logspace(np.log10(1.5 * h), np.log10(0.25), 8)
+    return x, box, h, sizes, gaussian_velocity_field(x, 0.5, seed=2)
+
+
+@pytest.mark.parametrize("noise", [0.0, 0.3])
+def test_synthetic_field_dispersion_is_measured(synthetic, noise):
+    """The measurement on a field whose answer is known: the root mean square of the regions'
+    dispersions is the field's own sigma(r) (from its Fourier amplitudes) to 4% from 1.5 h to
+    a quarter of the box, particle noise adds in quadrature, the thesis's mean over regions
+    lies at most 7% below the rms, and its fitted slope is the field's to 0.05."""
+    x, box, h, sizes, v = synthetic
+    v = v + noise * np.random.default_rng(5).normal(size=v.size)
+    n = v.size
+    c = dispersion_curve(x, v, 1.0 / n, np.ones(n), -np.inf, sizes, box=box, max_regions=200)
+    expected = np.sqrt(gaussian_field_dispersion(sizes, 0.5, seed=2) ** 2 + noise ** 2)
+    rms, mean = c["sigma_rms"][:, 0], c["sigma"][:, 0]
+    np.testing.assert_allclose(rms, expected, rtol=0.04)
+    assert np.all(mean <= rms) and np.all(mean > 0.93 * rms)
+    measured = fit_slope(sizes, mean, 2.0 * h, 0.25)[0]
+    assert measured == pytest.approx(fit_slope(sizes, expected, 2.0 * h, 0.25)[0], abs=0.05)
+
+
+def test_synthetic_field_variance_and_bad_slope():
+    """The field's sigma over regions much larger than the box is its variance at random
+    points (the interpolation's window included, to 1%); slopes outside (0, 1) are refused."""
+    x = np.random.default_rng(0).uniform(0.0, 1.0, (200000, 3))
+    for slope in (0.3, 0.7):
+        var = gaussian_velocity_field(x, slope, seed=2, grid=64).var()
+        assert gaussian_field_dispersion([100.0], slope, seed=2, grid=64)[0] ** 2 == \
+            pytest.approx(var, rel=0.01)
+    with pytest.raises(ValueError, match="slope"):
+        gaussian_velocity_field(x, 1.0, seed=0)

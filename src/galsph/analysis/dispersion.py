@@ -151,8 +151,12 @@ def dispersion_curve(x, vel, mass, rho, threshold, sizes, box=None, max_regions=
     """sigma(r) of the gas denser than `threshold` (Section 3.2.4) for each size r in `sizes`.
 
     vel is (N,) or (N, ncomp) (velocity components or projections). Returns a dict of arrays
-    over sizes: `sigma` (sizes, ncomp): mean over regions; `sigma_sem`: its standard error;
-    `n_regions`; `median_particles` (per region); plus `n_shocked`.
+    over sizes: `sigma` (sizes, ncomp): mean over regions (the thesis's "averaged over
+    numerous regions"); `sigma_sem`: its standard error; `sigma_rms`: the root mean square over
+    regions, which is what a field's spectrum predicts (`gaussian_field_dispersion`; the mean
+    falls below it where the regions' dispersions scatter: by 2-5% for regions of a few h on
+    the Gaussian test field, where a region's dispersion is the field's local gradient); `n_regions`; `median_particles` (per
+    region); plus `n_shocked`.
     """
     x = np.asarray(x, dtype=np.float64).reshape(-1, 3)
     vel = np.asarray(vel, dtype=np.float64)
@@ -165,6 +169,7 @@ def dispersion_curve(x, vel, mass, rho, threshold, sizes, box=None, max_regions=
     ncomp = vel.shape[1]
     out = {"size": sizes, "sigma": np.full((sizes.size, ncomp), np.nan),
            "sigma_sem": np.full((sizes.size, ncomp), np.nan),
+           "sigma_rms": np.full((sizes.size, ncomp), np.nan),
            "n_regions": np.zeros(sizes.size, dtype=np.int64),
            "median_particles": np.zeros(sizes.size), "n_shocked": int(sel.size)}
     if sel.size < max(min_particles, 2):
@@ -181,6 +186,7 @@ def dispersion_curve(x, vel, mass, rho, threshold, sizes, box=None, max_regions=
         out["n_regions"][k] = int(good.sum())
         out["median_particles"][k] = float(np.median(counts[good]))
         out["sigma"][k] = sig[good].mean(axis=0)
+        out["sigma_rms"][k] = np.sqrt((sig[good] ** 2).mean(axis=0))
         if good.sum() > 1:
             out["sigma_sem"][k] = sig[good].std(axis=0, ddof=1) / math.sqrt(good.sum())
     return out
@@ -204,6 +210,66 @@ def fit_slope(sizes, sigma, lo=None, hi=None):
     resid = ly - np.polyval(coef, lx)
     s2 = float(resid @ resid) / (n - 2)
     return float(coef[0]), float(math.sqrt(cov[0, 0] * s2)), n
+
+
+def _gaussian_field_grid(slope, seed, grid):
+    """The grid^3 realisation behind `gaussian_velocity_field`: P(k) ~ k^-(3 + 2 slope), zero
+    mean, unit variance."""
+    if not 0.0 < slope < 1.0:
+        raise ValueError(f"slope={slope!r}: must lie in (0, 1), where sigma(r) ~ r^slope")
+    rng = np.random.default_rng(seed)
+    k1 = np.fft.fftfreq(grid) * grid
+    kz = np.fft.rfftfreq(grid) * grid
+    k = np.sqrt(k1[:, None, None] ** 2 + k1[None, :, None] ** 2 + kz[None, None, :] ** 2)
+    amp = np.zeros_like(k)
+    amp[k > 0] = k[k > 0] ** (-(3.0 + 2.0 * slope) / 2.0)
+    field = np.fft.irfftn(np.fft.rfftn(rng.normal(size=(grid,) * 3)) * amp, s=(grid,) * 3,
+                          axes=(0, 1, 2))
+    return field / field.std()
+
+
+def gaussian_velocity_field(x, slope, seed, box_size=1.0, grid=128):
+    """One velocity component at positions x (N, 3) in a periodic cube [0, box_size)^3: a
+    Gaussian random field with power spectrum P(k) ~ k^-(3 + 2 slope), so that the dispersion
+    within spheres of radius r grows as r^slope (0 < slope < 1) between a few grid cells and a
+    fraction of the box: the test field of the measurement (`dispersion_curve`), whose answer
+    `gaussian_field_dispersion` gives. Trilinear interpolation from the grid; unit variance."""
+    field = _gaussian_field_grid(slope, seed, grid)
+    u = np.mod(np.asarray(x, dtype=float) / box_size, 1.0) * grid
+    i0 = np.floor(u).astype(np.int64)
+    f = u - i0
+    out = np.zeros(u.shape[0])
+    for corner in range(8):
+        o = np.array([(corner >> a) & 1 for a in range(3)])
+        w = np.prod(np.where(o, f, 1.0 - f), axis=1)
+        idx = (i0 + o) % grid
+        out += w * field[idx[:, 0], idx[:, 1], idx[:, 2]]
+    return out
+
+
+def gaussian_field_dispersion(radii, slope, seed, box_size=1.0, grid=128):
+    """The dispersion within spheres of the given radii, averaged over all centres, of the
+    `gaussian_velocity_field` of the same (slope, seed, grid): from its own Fourier amplitudes,
+    sigma^2(r) = sum_k |a_k|^2 T_k^2 (1 - W(k r)^2), W(x) = 3 (sin x - x cos x) / x^3 the
+    sphere's window and T_k = prod_axes sinc^2(k_a / grid) the trilinear interpolation's.
+    Power that the interpolation aliases to k beyond the grid (below 1% of the variance at
+    grid >= 64) is left out."""
+    amp2 = np.abs(np.fft.rfftn(_gaussian_field_grid(slope, seed, grid))) ** 2 / grid ** 6
+    amp2[..., 1:(grid + 1) // 2] *= 2.0  # rfft: the kz > 0 modes stand for kz < 0 too
+    k1 = np.fft.fftfreq(grid) * grid
+    kz = np.fft.rfftfreq(grid) * grid
+    kx, ky, kzz = np.meshgrid(k1, k1, kz, indexing="ij")
+    transfer = (np.sinc(kx / grid) * np.sinc(ky / grid) * np.sinc(kzz / grid)) ** 4
+    kmag = 2.0 * math.pi * np.sqrt(kx ** 2 + ky ** 2 + kzz ** 2) / box_size
+    power = (amp2 * transfer).ravel()
+    kmag = kmag.ravel()
+    out = np.empty(len(radii))
+    for i, r in enumerate(np.asarray(radii, dtype=float)):
+        xr = np.maximum(kmag * r, 1e-12)
+        window = np.where(xr > 1e-3, 3.0 * (np.sin(xr) - xr * np.cos(xr)) / xr ** 3,
+                          1.0 - xr ** 2 / 10.0)
+        out[i] = math.sqrt(float(np.sum(power * (1.0 - window ** 2))))
+    return out
 
 
 # --- analytic clump collisions (Section 3.3) --------------------------------------------------
