@@ -5,3 +5,9 @@ printshellcmds: true
 rerun-incomplete: true
 keep-going: false
 show-failed-logs: true
+# Snakemake re-runs its scheduler every second by default (max-jobs-per-timespan 100/1s), and
+# every pass looks up the inputs of every ready job: on the default's 433 jobs that grew to a
+# whole core of the two (py-spy: JobScheduler.update_input_sizes). A finished job wakes the
+# scheduler anyway; one pass every 10 s besides that costs ~7 s of wall time on 400 one-second
+# jobs (benchmarks/2026-12-21-scheduler).
+max-jobs-per-timespan: "1000/10s"
