@@ -154,6 +154,6 @@ def test_floor_shortcut_gives_the_newton_answer(squeeze):
         for h_start in (0.02, 0.05, 0.1, 0.2):
             full = _solve_h(mi, h_start, np.inf, *args, n_min, False)
             assert _solve_h(mi, h_start, np.inf, *args, n_min, True) == full
-        taken += _floor_certain(mi, np.inf, n, r, fm, 3, 1.2, 1e-3, n_min, np.empty(n)) > 0
+        taken += _floor_certain(mi, np.inf, n, r, fm, 3, 1.2, 1e-3, n_min, np.empty((2, n))) > 0
         certain += h27 < FLOOR_MARGIN * 0.5 * np.sort(r)[n_min - 1]
     assert taken == certain and 0 < taken < 150

@@ -19,7 +19,7 @@ from numba import njit, prange
 
 from .kernel import dw_q, sigma, w_q
 from .neighbours import (BLOCK, CHUNKS, candidate_count, collect_grow, compact, fill_candidates,
-                         fill_leaf, leaf_buffer)
+                         fill_leaf, leaf_buffer, partial_sort)
 
 # h may grow by this factor over its predicted value without a new neighbour walk
 SLACK = 1.1
@@ -67,36 +67,14 @@ def _prepare(x, v, m, i, n, sel, buf, pj, r2, fr, fm, fdvdx):
 
 
 @njit(cache=True, error_model="numpy")
-def _nth_smallest(values, n, k, scratch):
-    """The k-th smallest (from 0) of values[:n], by quickselect on a copy in `scratch`."""
-    for i in range(n):
-        scratch[i] = values[i]
-    lo, hi = 0, n - 1
-    while lo < hi:
-        pivot = scratch[(lo + hi) // 2]
-        i, j = lo, hi
-        while i <= j:
-            while scratch[i] < pivot:
-                i += 1
-            while scratch[j] > pivot:
-                j -= 1
-            if i <= j:
-                scratch[i], scratch[j] = scratch[j], scratch[i]
-                i += 1
-                j -= 1
-        if k <= j:
-            hi = j
-        elif k >= i:
-            lo = i
-        else:
-            break
-    return scratch[k]
-
-
-@njit(cache=True, error_model="numpy")
 def _floor_radius(n, fr, n_min, scratch):
-    """The floor's h: just past half the distance of the n_min-th nearest candidate."""
-    return 0.5 * _nth_smallest(fr, n, n_min - 1, scratch) * (1.0 + 1e-9)
+    """The floor's h: just past half the distance of the n_min-th nearest candidate (found by
+    `partial_sort` on a copy in scratch rows 0 and 1)."""
+    keys, carried = scratch[0], scratch[1]
+    for k in range(n):
+        keys[k] = fr[k]
+    partial_sort(keys, carried, 0, n - 1, n_min - 1)
+    return 0.5 * keys[n_min - 1] * (1.0 + 1e-9)
 
 
 @njit(cache=True, error_model="numpy")
@@ -181,7 +159,7 @@ def _solve_h(mi, h, rlim, n, fr, fm, fdvdx, terms, ndim, hfact, tol, n_min, floo
     `_floor_certain`, which gives the same answer without the iterations.
     """
     if n_min > 0 and floored:
-        hf = _floor_certain(mi, rlim, n, fr, fm, ndim, hfact, tol, n_min, terms[0])
+        hf = _floor_certain(mi, rlim, n, fr, fm, ndim, hfact, tol, n_min, terms)
         if hf > 0.0:
             rho_s, dv, nn = _floor_sum(mi, hf, n, fr, fm, fdvdx, ndim)
             return hf, rho_s, dv, nn, OK
@@ -228,7 +206,7 @@ def _solve_h(mi, h, rlim, n, fr, fm, fdvdx, terms, ndim, hfact, tol, n_min, floo
             hn = 0.5 * (hlo + hhi) if hhi < np.inf else 1.5 * h
         if abs(hn - h) <= tol * h:
             if n_min > 0:
-                held = _floor_h(mi, hn, rlim, n, fr, fm, fdvdx, ndim, n_min, terms[0])
+                held = _floor_h(mi, hn, rlim, n, fr, fm, fdvdx, ndim, n_min, terms)
                 if held[0] > 0.0:
                     return held
             return hn, mi * (hfact / hn) ** ndim, dv / rho_s, nn, OK

@@ -56,8 +56,9 @@ def node_ranges(n, depth):
 
 
 @njit(cache=True, error_model="numpy")
-def _select(keys, idx, lo, hi, kth):
-    """Partial sort of keys[lo..hi] (and idx alongside) so that keys[kth] is in sorted position."""
+def partial_sort(keys, idx, lo, hi, kth):
+    """Partial sort of keys[lo..hi] (and idx alongside) so that keys[kth] is in sorted position
+    (quickselect, median-of-three pivot)."""
     while hi > lo:
         mid = (lo + hi) // 2
         a = keys[lo]
@@ -119,7 +120,7 @@ def build_order(x, depth, start, end):
                     best = a
             for i in range(s, e):
                 keys[i] = x[perm[i], best]
-            _select(keys, perm, s, e - 1, s + (e - s) // 2)
+            partial_sort(keys, perm, s, e - 1, s + (e - s) // 2)
     return perm
 
 
