@@ -155,8 +155,8 @@ def dispersion_curve(x, vel, mass, rho, threshold, sizes, box=None, max_regions=
     numerous regions"); `sigma_sem`: its standard error; `sigma_rms`: the root mean square over
     regions, which is what a field's spectrum predicts (`gaussian_field_dispersion`; the mean
     falls below it where the regions' dispersions scatter: by 2-5% for regions of a few h on
-    the Gaussian test field, where a region's dispersion is the field's local gradient); `n_regions`; `median_particles` (per
-    region); plus `n_shocked`.
+    the Gaussian test field, where a region's dispersion is the field's local gradient);
+    `n_regions`; `median_particles` (per region); plus `n_shocked`.
     """
     x = np.asarray(x, dtype=np.float64).reshape(-1, 3)
     vel = np.asarray(vel, dtype=np.float64)
@@ -212,15 +212,21 @@ def fit_slope(sizes, sigma, lo=None, hi=None):
     return float(coef[0]), float(math.sqrt(cov[0, 0] * s2)), n
 
 
+def _rfft_wavenumbers(grid):
+    """Integer wavenumbers kx, ky, kz of the half-spectrum of a grid^3 real FFT, broadcast."""
+    k1 = np.fft.fftfreq(grid) * grid
+    kz = np.fft.rfftfreq(grid) * grid
+    return k1[:, None, None], k1[None, :, None], kz[None, None, :]
+
+
 def _gaussian_field_grid(slope, seed, grid):
     """The grid^3 realisation behind `gaussian_velocity_field`: P(k) ~ k^-(3 + 2 slope), zero
     mean, unit variance."""
     if not 0.0 < slope < 1.0:
         raise ValueError(f"slope={slope!r}: must lie in (0, 1), where sigma(r) ~ r^slope")
     rng = np.random.default_rng(seed)
-    k1 = np.fft.fftfreq(grid) * grid
-    kz = np.fft.rfftfreq(grid) * grid
-    k = np.sqrt(k1[:, None, None] ** 2 + k1[None, :, None] ** 2 + kz[None, None, :] ** 2)
+    kx, ky, kz = _rfft_wavenumbers(grid)
+    k = np.sqrt(kx ** 2 + ky ** 2 + kz ** 2)
     amp = np.zeros_like(k)
     amp[k > 0] = k[k > 0] ** (-(3.0 + 2.0 * slope) / 2.0)
     field = np.fft.irfftn(np.fft.rfftn(rng.normal(size=(grid,) * 3)) * amp, s=(grid,) * 3,
@@ -256,13 +262,10 @@ def gaussian_field_dispersion(radii, slope, seed, box_size=1.0, grid=128):
     grid >= 64) is left out."""
     amp2 = np.abs(np.fft.rfftn(_gaussian_field_grid(slope, seed, grid))) ** 2 / grid ** 6
     amp2[..., 1:(grid + 1) // 2] *= 2.0  # rfft: the kz > 0 modes stand for kz < 0 too
-    k1 = np.fft.fftfreq(grid) * grid
-    kz = np.fft.rfftfreq(grid) * grid
-    kx, ky, kzz = np.meshgrid(k1, k1, kz, indexing="ij")
-    transfer = (np.sinc(kx / grid) * np.sinc(ky / grid) * np.sinc(kzz / grid)) ** 4
-    kmag = 2.0 * math.pi * np.sqrt(kx ** 2 + ky ** 2 + kzz ** 2) / box_size
+    kx, ky, kz = _rfft_wavenumbers(grid)
+    transfer = (np.sinc(kx / grid) * np.sinc(ky / grid) * np.sinc(kz / grid)) ** 4
     power = (amp2 * transfer).ravel()
-    kmag = kmag.ravel()
+    kmag = (2.0 * math.pi / box_size * np.sqrt(kx ** 2 + ky ** 2 + kz ** 2)).ravel()
     out = np.empty(len(radii))
     for i, r in enumerate(np.asarray(radii, dtype=float)):
         xr = np.maximum(kmag * r, 1e-12)

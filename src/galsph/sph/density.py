@@ -122,7 +122,8 @@ def _floor_certain(mi, rlim, n, fr, fm, ndim, hfact, tol, n_min, scratch):
     eq 2.7's root: f(FLOOR_MARGIN h_floor) > 0 puts the root, and the Newton solution within tol
     of it, below FLOOR_MARGIN h_floor, where fewer than n_min candidates lie within 2h.  The
     floor then binds and `_solve_h` would return the floor's sum at h_floor: skip its Newton
-    iterations.
+    iterations.  The margin holds while tol (1 + 1e-9) stays well below 1 - FLOOR_MARGIN, so a
+    looser tol than 0.1 (1 - FLOOR_MARGIN) turns the shortcut off.
     """
     if n < n_min or tol > 0.1 * (1.0 - FLOOR_MARGIN):
         return -1.0
