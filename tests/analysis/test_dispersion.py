@@ -2,8 +2,9 @@
 import numpy as np
 import pytest
 
-from galsph.analysis.dispersion import (dispersion_curve, fit_slope, gaussian_field_dispersion,
-                                        gaussian_velocity_field, multiple_collision_dispersion,
+from galsph.analysis.dispersion import (dispersion_curve, fit_range, fit_slope,
+                                        gaussian_field_dispersion, gaussian_velocity_field,
+                                        local_slopes, multiple_collision_dispersion,
                                         overlap_centre, region_dispersions, two_clump_dispersion,
                                         two_clump_monte_carlo)
 from galsph.sph import Box
@@ -67,6 +68,49 @@ def test_fit_slope_of_a_power_law():
     a, e, n = fit_slope(r, 3 * r ** 0.43)
     assert a == pytest.approx(0.43) and e < 1e-10 and n == 10
     assert np.isnan(fit_slope(r[:2], r[:2])[0])
+
+
+def test_local_slopes_of_a_broken_power_law():
+    """Centred differences give a power law's exponent exactly; missing sizes are skipped."""
+    r = np.logspace(-2, 0, 15)
+    sigma = np.where(r < 0.1, r, 0.1 * (r / 0.1) ** 0.3)
+    sigma[3] = np.nan
+    s = local_slopes(r, sigma)
+    assert np.isnan(s[3])
+    np.testing.assert_allclose(s[[0, 1, 2, 4, 5]], 1.0)
+    np.testing.assert_allclose(s[r > 0.2], 0.3)
+
+
+def _kernel_power_plateau(r, h, slope, r_flat):
+    """sigma ~ r below 3 h (a smoothed field), r^slope up to r_flat, flat beyond."""
+    s = np.where(r < 3 * h, r / (3 * h), (r / (3 * h)) ** slope)
+    return np.minimum(s, (r_flat / (3 * h)) ** slope)
+
+
+def test_fit_range_keeps_the_resolved_power_law():
+    """From 3 h to the last size before sigma levels off, the fit returns the power law's
+    exponent, whatever the kernel does below 3 h and however long the plateau."""
+    r = np.logspace(-2, 0, 15)
+    h = 0.01
+    for r_flat in (0.2, 0.5, 2.0):
+        sigma = _kernel_power_plateau(r, h, 0.45, r_flat)
+        lo, hi = fit_range(r, sigma, h)
+        assert lo == pytest.approx(0.03)
+        assert hi == pytest.approx(r[r < r_flat][-1] if r_flat < 0.5 else 0.5)
+        assert fit_slope(r, sigma, lo, hi)[0] == pytest.approx(0.45, abs=1e-9)
+        # the old range, 2 h to 0.5, takes in the kernel's slope and the plateau
+        if r_flat < 0.5:
+            assert abs(fit_slope(r, sigma, 2 * h, 0.5)[0] - 0.45) > 0.05
+
+
+def test_fit_range_of_a_flat_curve_resolves_no_slope():
+    """sigma flat from 3 h on (uniform gas, Section 3.2.4): fewer than 3 sizes lie in the
+    range, and no slope is fitted."""
+    r = np.logspace(-2, 0, 15)
+    sigma = np.minimum(r / 0.03, 1.0)
+    lo, hi = fit_range(r, sigma, 0.01)
+    assert ((r >= lo) & (r <= hi)).sum() < 3
+    assert np.isnan(fit_slope(r, sigma, lo, hi)[0])
 
 
 def test_head_on_collision_has_zero_dispersion():

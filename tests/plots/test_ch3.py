@@ -49,4 +49,8 @@ def test_convergence_chart_collects_slopes(tmp_path):
         _table("sp-clumps0.1", n, slope).to_csv(p, index=False)
         paths.append(p)
     fig, frame, _ = ch3.ch3_convergence(paths)
-    np.testing.assert_allclose(frame.sort_values("n_particles").slope, [0.6, 0.5, 0.45])
+    fits = frame[frame.kind == "fit"].sort_values("n_particles")
+    np.testing.assert_allclose(fits.slope, [0.6, 0.5, 0.45])
+    local = frame[frame.kind == "local"]
+    np.testing.assert_allclose(local.groupby("n_particles").slope.median(), [0.6, 0.5, 0.45])
+    np.testing.assert_allclose(local.r_over_h, local["size"] / 0.01)

@@ -275,7 +275,7 @@ properties:
           max_regions: {type: integer, minimum: 1, default: 50}
           min_particles: {type: integer, minimum: 2, default: 10}
           los_step: {type: number, exclusiveMinimum: 0, maximum: 90, default: 10, description: "Fig 3.10 angle step (degrees)"}
-          fit_min_h: {type: number, exclusiveMinimum: 0, default: 2.0, description: "slope fit from this many median h of the shocked gas"}
+          fit_min_h: {type: number, exclusiveMinimum: 0, default: 3.0, description: "slope fit from this many median h of the shocked gas (to where sigma levels off: analysis.dispersion.fit_range)"}
           fit_max: {type: number, exclusiveMinimum: 0, default: 0.5, description: slope fit up to this size}
       mass_loading:
         description: the semi-analytic estimate of Section 3.2.6 (Fig 3.11)

@@ -22,7 +22,11 @@ the thesis leaves a choice open:
 Periodic axes are honoured through the engine's tree images (galsph.sph.neighbours).
 
 Slope (`fit_slope`): least-squares fit of log sigma against log r, with the standard error of
-the slope from the fit's residuals.
+the slope from the fit's residuals, over the range `fit_range` takes from the run itself: from
+FIT_MIN_H median smoothing lengths of the shocked gas (below that a region sees the velocity
+field as the kernel has smoothed it, and the local slope climbs towards 1 at every N) to the
+size where sigma levels off (the region then holds "the full range of structure inherent in
+the initial distribution", Section 3.2.4), at most FIT_MAX.
 
 Analytic models (Section 3.3): two uniform spheres of radii r1 = 1 and r2 and equal density,
 moving at +-v0 = 1 along x, centres at y = -b/2 and +b/2; all their gas is compressed into the
@@ -210,6 +214,49 @@ def fit_slope(sizes, sigma, lo=None, hi=None):
     resid = ly - np.polyval(coef, lx)
     s2 = float(resid @ resid) / (n - 2)
     return float(coef[0]), float(math.sqrt(cov[0, 0] * s2)), n
+
+
+# fit_range: the resolved sizes start at FIT_MIN_H median h of the shocked gas; sigma has
+# levelled off where its local slope falls below FLAT_SLOPE; no fit reaches beyond FIT_MAX
+FIT_MIN_H = 3.0
+FLAT_SLOPE = 0.1
+FIT_MAX = 0.5
+
+
+def local_slopes(sizes, sigma):
+    """d ln sigma / d ln r at each size, by centred differences over the finite, positive part
+    of the curve (one-sided at its ends); NaN elsewhere."""
+    sizes = np.asarray(sizes, dtype=float)
+    sigma = np.asarray(sigma, dtype=float)
+    out = np.full(sizes.shape, np.nan)
+    use = np.flatnonzero(np.isfinite(sigma) & (sigma > 0))
+    if use.size >= 2:
+        out[use] = np.gradient(np.log(sigma[use]), np.log(sizes[use]))
+    return out
+
+
+def fit_range(sizes, sigma, h, min_h=FIT_MIN_H, flat=FLAT_SLOPE, max_size=FIT_MAX):
+    """(lo, hi) of the sizes a run's slope is fitted over: lo = min_h h (h the median smoothing
+    length of the shocked gas); hi the size before the plateau, at most max_size.  The plateau
+    is where sigma has levelled off for good: the sizes from which the local slope (of the
+    curve above lo) stays below `flat` to the largest size; a flat stretch followed by a rise
+    (the fractals' curves) is not one.  A curve flat from lo on leaves fewer than 3 sizes in
+    the range: no power law is resolved."""
+    sizes = np.asarray(sizes, dtype=float)
+    sigma = np.asarray(sigma, dtype=float)
+    lo = float(min_h * h)
+    resolved = np.flatnonzero(sizes >= lo * (1 - 1e-12))
+    # local slopes of the resolved part only: the unresolved sizes below lo do not enter
+    slopes = local_slopes(sizes[resolved], sigma[resolved])
+    finite = np.isfinite(slopes)
+    rising = np.flatnonzero(finite & (slopes >= flat))
+    last = rising[-1] if rising.size else -1
+    hi = float(max_size)
+    if finite[last + 1:].any():
+        # the plateau starts at the first finite size after the last rising one
+        k = resolved[last + 1 + np.flatnonzero(finite[last + 1:])[0]]
+        hi = min(hi, float(sizes[k - 1]) if k > 0 else 0.0)
+    return lo, hi
 
 
 def _rfft_wavenumbers(grid):

@@ -11,9 +11,10 @@ Run as `python -m galsph.plots.ch3 PRODUCT --out FILE [--runs DIR ...] [--disper
 [--mass-loading CSV ...]`. Every PNG's metadata names the thesis figure and the resolution.
 
 Slopes (`run_slope`): sigma of v_x against size at the scene's measurement time, fitted by
-`fit_slope` from `fit_min_h` median smoothing lengths of the shocked gas (smaller regions are
-not resolved) up to `fit_max`; the analytic curves are fitted over the rising part (see
-`analytic_slopes`).
+`fit_slope` over `analysis.dispersion.fit_range`: from `fit_min_h` median smoothing lengths of
+the shocked gas (smaller regions are not resolved) to the size where sigma levels off, at most
+`fit_max`; the figures mark the fitted points. The analytic curves are fitted over the rising
+part (see `analytic_slopes`).
 """
 import math
 import sys
@@ -23,7 +24,8 @@ import numpy as np
 import pandas as pd
 
 from ..analysis.column_density import column_density
-from ..analysis.dispersion import (column_densities, fit_slope, multiple_collision_dispersion,
+from ..analysis.dispersion import (FIT_MAX, FIT_MIN_H, FLAT_SLOPE, column_densities, fit_range,
+                                   fit_slope, local_slopes, multiple_collision_dispersion,
                                    two_clump_dispersion)
 from ..analysis.filling import box_counting_dimension, filling_factor
 from ..errors import InputError
@@ -33,8 +35,6 @@ from ..ics.fractals import THESIS_FRACTALS, fractal_dimension, fractal_particles
 from .common import (checked_numbers, checked_output, input_errors, read_input, read_table,
                      pyplot as _plt, save_png as _save, write_csv as _write_csv)
 
-FIT_MIN_H = 2.0
-FIT_MAX = 0.5
 # Section 3.2.6: semi-analytic slopes over seeds, and the simulation's, as the thesis quotes them
 THESIS_MASS_LOADING = {"clumps0.1": (0.48, 0.03, 0.43), "fractal2.2": (0.43, 0.16, 0.4),
                        "fractal2.7": (0.25, 0.15, 0.3)}
@@ -96,10 +96,20 @@ def load_dispersion(paths):
 
 
 def run_slope(curve, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX):
-    """(slope, fit error, points, fit range low, high) of one run's sigma(r) at one time."""
-    lo = fit_min_h * float(curve["h_shocked"].iloc[0])
-    alpha, err, n = fit_slope(curve["size"].values, curve["sigma"].values, lo, fit_max)
-    return alpha, err, n, lo, fit_max
+    """(slope, fit error, points, fit range low, high) of one run's sigma(r) at one time, over
+    `fit_range` (NaN where fewer than 3 sizes lie in it)."""
+    r, sigma = curve["size"].values, curve["sigma"].values
+    lo, hi = fit_range(r, sigma, float(curve["h_shocked"].iloc[0]), fit_min_h,
+                       max_size=fit_max)
+    alpha, err, n = fit_slope(r, sigma, lo, hi)
+    return alpha, err, n, lo, hi
+
+
+def fitted(curve, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX):
+    """Which sizes of a curve (size, sigma, h_shocked) `run_slope` fits."""
+    _, _, _, lo, hi = run_slope(curve, fit_min_h, fit_max)
+    r = curve["size"].values
+    return (r >= lo * (1 - 1e-12)) & (r <= hi * (1 + 1e-12)) & np.isfinite(curve["sigma"].values)
 
 
 def _curve(disp, scene, time=None, component="x", seed=None, n=None):
@@ -231,14 +241,17 @@ def fig3_8(runs, **_):
 
 # --- dispersion figures (3.4-3.7, 3.9-3.11) -----------------------------------------------------
 
-def _dispersion_panel(ax, disp, scenes, title):
+def _dispersion_panel(ax, disp, scenes, title, fit_min_h, fit_max):
+    """sigma(r) of each scene (mean over seeds); filled markers on the sizes `run_slope` fits."""
     frames = []
     for scene in scenes:
         c = _mean_curve(disp, scene)
         dist = scene_spec(scene)["distribution"]
-        ax.plot(c["size"], c["sigma"], STYLES[dist], color="k" if dist != "clumps0.2" else "C0",
-                label=LABELS[dist])
-        frames.append(c.assign(scene=scene))
+        color = "k" if dist != "clumps0.2" else "C0"
+        ax.plot(c["size"], c["sigma"], STYLES[dist], color=color, label=LABELS[dist])
+        c = c.assign(scene=scene, fitted=fitted(c, fit_min_h, fit_max))
+        ax.plot(c["size"][c.fitted], c["sigma"][c.fitted], "o", ms=3, color=color)
+        frames.append(c)
     mid = frames[len(frames) // 2]
     _half_line(ax, mid["size"].values, mid["sigma"].values)
     _sigma_axes(ax)
@@ -247,47 +260,49 @@ def _dispersion_panel(ax, disp, scenes, title):
     return frames
 
 
-def _dispersion_figure(disp, panels, name, caption):
+def _dispersion_figure(disp, panels, name, caption, fit_min_h, fit_max):
     plt = _plt()
 
     fig, axes = plt.subplots(1, len(panels), figsize=(4.5 * len(panels), 3.8), squeeze=False)
     frames = []
     for ax, (scenes, title) in zip(axes[0], panels):
-        frames += _dispersion_panel(ax, disp, scenes, title)
+        frames += _dispersion_panel(ax, disp, scenes, title, fit_min_h, fit_max)
     n = _n_text(frames)
-    fig.suptitle(f"{name} (galsph, N = {n})", fontsize=9)
+    fig.suptitle(f"{name} (galsph, N = {n}; markers: the sizes fitted)", fontsize=9)
     fig.tight_layout()
     return fig, pd.concat(frames, ignore_index=True), f"{caption}, N = {n} particles"
 
 
-def fig3_4(dispersion, **_):
+def fig3_4(dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX, **_):
     """Fig 3.4: sigma(r), shock tubes v0 = 10 c_s (left) and 20 c_s (right)."""
     disp = load_dispersion(dispersion)
     panels = [([f"st-m{m}-{d}" for d in ("uniform", "clumps0.1", "clumps0.2")],
                f"shock tube, v0 = {m} c_s (thesis 'M = {2 * m}')") for m in (10, 20)]
-    return _dispersion_figure(disp, panels, "Fig 3.4", "thesis Fig 3.4 (thesis 2e5)")
+    return _dispersion_figure(disp, panels, "Fig 3.4", "thesis Fig 3.4 (thesis 2e5)",
+                              fit_min_h, fit_max)
 
 
-def fig3_5(dispersion, **_):
+def fig3_5(dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX, **_):
     """Fig 3.5: sigma(r), sinusoidal potential, uniform and clumpy gas."""
     disp = load_dispersion(dispersion)
     return _dispersion_figure(disp, [(["sp-uniform", "sp-clumps0.1", "sp-clumps0.2"],
                                       "sinusoidal potential")], "Fig 3.5",
-                              "thesis Fig 3.5 (thesis 2e5)")
+                              "thesis Fig 3.5 (thesis 2e5)", fit_min_h, fit_max)
 
 
-def fig3_6(dispersion, **_):
+def fig3_6(dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX, **_):
     """Fig 3.6: sigma(r), nested clumps."""
     disp = load_dispersion(dispersion)
     return _dispersion_figure(disp, [(["sp-nested"], "clumps of diameters 0.4, 0.1, 0.04")],
-                              "Fig 3.6", "thesis Fig 3.6 (thesis 2e5)")
+                              "Fig 3.6", "thesis Fig 3.6 (thesis 2e5)", fit_min_h, fit_max)
 
 
-def fig3_7(dispersion, **_):
+def fig3_7(dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX, **_):
     """Fig 3.7: sigma(r), 2.2D and 2.7D fractals."""
     disp = load_dispersion(dispersion)
     return _dispersion_figure(disp, [(["sp-fractal2.2", "sp-fractal2.7"], "fractals")],
-                              "Fig 3.7", "thesis Fig 3.7 (thesis 2e6 and 3e6)")
+                              "Fig 3.7", "thesis Fig 3.7 (thesis 2e6 and 3e6)", fit_min_h,
+                              fit_max)
 
 
 OBLIQUE_SCENES = {45.0: "sp-oblique45-clumps0.1", 30.0: "sp-oblique30-clumps0.1"}
@@ -553,7 +568,9 @@ def table3_1(runs, dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX):
     """Table 3.1 with our numbers: F at our N (from the t = 0 snapshot) and at the thesis's N
     (the same distribution, unsettled), the slope alpha at the measurement time averaged over
     seeds, its mean fit error and its scatter over seeds, and the slope at the time of the
-    thesis's figures (t = 0.25 for the sinusoidal potential), beside the thesis's F and alpha."""
+    thesis's figures (t = 0.25 for the sinusoidal potential), beside the thesis's F and alpha.
+    fit_lo, fit_hi and fit_points are each run's fit range (`run_slope`), averaged over seeds;
+    alpha is NaN where no run resolves 3 sizes between them (sigma flat from fit_lo on)."""
     disp = load_dispersion(dispersion)
     initial = {}
     for d in runs:
@@ -567,16 +584,17 @@ def table3_1(runs, dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX):
         keys = [k for k in initial if k[0] == scene]
         if not keys:
             continue
-        slopes, errs, seeds, early = [], [], [], []
+        slopes, errs, seeds, early, ranges = [], [], [], [], []
         spec = scene_spec(scene)
         for _, seed, n in keys:
             c = _curve(disp, scene, seed=seed, n=n)
             if c.empty:
                 continue
-            a, e, _, lo, hi = run_slope(c, fit_min_h, fit_max)
+            a, e, npts, lo, hi = run_slope(c, fit_min_h, fit_max)
             slopes.append(a)
             errs.append(e)
             seeds.append(seed)
+            ranges.append((lo, hi, npts))
             c0 = _curve(disp, scene, spec["t_thesis"], seed=seed, n=n)
             early.append(run_slope(c0, fit_min_h, fit_max)[0] if not c0.empty else math.nan)
         seed0 = min(k[1] for k in keys)
@@ -596,9 +614,10 @@ def table3_1(runs, dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX):
             "n_seeds": len(slopes), "seeds": " ".join(map(str, sorted(seeds))),
             "n_particles": int(np.mean([k[2] for k in keys])),
             "n_particles_thesis": thesis_particles(scene),
-            "t_measure": scene_spec(scene)["t_measure"], "fit_hi": fit_max,
-            "fit_lo": fit_min_h * float(_curve(disp, scene, seed=keys[0][1])["h_shocked"].iloc[0])
-            if slopes else math.nan})
+            "t_measure": scene_spec(scene)["t_measure"],
+            "fit_lo": float(np.mean([r[0] for r in ranges])) if ranges else math.nan,
+            "fit_hi": float(np.mean([r[1] for r in ranges])) if ranges else math.nan,
+            "fit_points": float(np.mean([r[2] for r in ranges])) if ranges else math.nan})
     return pd.DataFrame(rows)
 
 
@@ -665,43 +684,73 @@ def ch3_mass_loading(mass_loading, dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_
 
 
 def ch3_convergence(dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX, **_):
-    """Slope against N (at each scene's measurement time) and against time (at each N) for
-    every run with a dispersion table."""
+    """Slope against N at each scene's measurement time (mean over seeds, bars: their scatter,
+    or the fit error for one seed; dashes: the thesis's alpha), the local slope of sigma(r)
+    against r / h (what depends on r / h at every N is the kernel's, not the gas's), and the
+    slope against time, for every scene run at more than one N.  The CSV holds every run's fit
+    (`kind` fit) and local slopes (`kind` local)."""
     plt = _plt()
 
     disp = load_dispersion(dispersion)
     disp = disp[disp.component == "x"]
-    rows = []
+    thesis = {r[0]: r[6] for r in TABLE_3_1}
+    rows, local = [], []
     for (scene, seed, n, t), c in disp.groupby(["scene", "seed", "n_particles", "time"]):
+        c = c.sort_values("size")
         a, e, npts, lo, hi = run_slope(c, fit_min_h, fit_max)
-        rows.append({"scene": scene, "seed": seed, "n_particles": n, "time": t, "slope": a,
-                     "fit_error": e, "fit_lo": lo, "fit_hi": hi,
-                     "t_measure": scene_spec(scene)["t_measure"]})
+        t_measure = scene_spec(scene)["t_measure"]
+        rows.append({"kind": "fit", "scene": scene, "seed": seed, "n_particles": n, "time": t,
+                     "slope": a, "fit_error": e, "fit_points": npts, "fit_lo": lo, "fit_hi": hi,
+                     "t_measure": t_measure, "alpha_thesis": thesis.get(scene, math.nan)})
+        if np.isclose(t, t_measure):
+            h = float(c["h_shocked"].iloc[0])
+            local.append(pd.DataFrame({
+                "kind": "local", "scene": scene, "seed": seed, "n_particles": n, "time": t,
+                "size": c["size"].values, "r_over_h": c["size"].values / h,
+                "slope": local_slopes(c["size"].values, c["sigma"].values),
+                "t_measure": t_measure}))
     frame = pd.DataFrame(rows)
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4))
     multi = frame.groupby("scene").n_particles.nunique()
+    at_measure = frame[np.isclose(frame.time, frame.t_measure)]
+    local = pd.concat(local, ignore_index=True) if local else pd.DataFrame(
+        columns=["scene", "seed", "n_particles", "r_over_h", "slope"])
+    nmax = frame.n_particles.max()
     for k, scene in enumerate(multi[multi > 1].index):
-        f = frame[(frame.scene == scene) & np.isclose(frame.time, frame.t_measure)
-                  & (frame.seed == frame.seed.min())].sort_values("n_particles")
-        axes[0].errorbar(f.n_particles, f.slope, f.fit_error, marker="o", capsize=2,
-                         label=scene, color=f"C{k}")
-        for n, g in frame[(frame.scene == scene) & (frame.seed == frame.seed.min())].groupby(
-                "n_particles"):
+        color = f"C{k}"
+        g = at_measure[at_measure.scene == scene].groupby("n_particles")
+        mean, spread = g.slope.mean(), g.slope.std(ddof=1)
+        spread = spread.where(g.seed.nunique() > 1, g.fit_error.mean())
+        axes[0].errorbar(mean.index, mean.values, spread.values, marker="o", capsize=2,
+                         label=scene, color=color)
+        if scene in thesis:
+            axes[0].axhline(thesis[scene], color=color, ls="--", lw=0.8)
+        for n, g in local[local.scene == scene].groupby("n_particles"):
+            m = g.groupby("r_over_h").slope.mean()
+            axes[1].plot(m.index, m.values, marker=".", color=color,
+                         alpha=0.3 + 0.7 * n / nmax, label=f"{scene} N={n}")
+        first = frame[(frame.scene == scene) & (frame.seed == frame.seed.min())]
+        for n, g in first.groupby("n_particles"):
             g = g.sort_values("time")
-            axes[1].plot(g.time, g.slope, marker="o", color=f"C{k}",
-                         alpha=0.4 + 0.6 * n / frame.n_particles.max(),
-                         label=f"{scene} N={n}")
+            axes[2].plot(g.time, g.slope, marker="o", color=color,
+                         alpha=0.3 + 0.7 * n / nmax, label=f"{scene} N={n}")
     axes[0].set_xscale("log")
     axes[0].set_xlabel("N particles")
     axes[0].set_ylabel(r"slope $\alpha$ at the measurement time")
-    axes[1].set_xlabel("time")
-    axes[1].set_ylabel(r"slope $\alpha$")
+    axes[1].set_xscale("log")
+    axes[1].axvline(fit_min_h, color="0.5", lw=0.8)
+    axes[1].axhline(FLAT_SLOPE, color="0.5", lw=0.8, ls=":")
+    axes[1].set_xlabel("r / h of the shocked gas")
+    axes[1].set_ylabel(r"local slope d ln $\sigma$ / d ln r")
+    axes[2].set_xlabel("time")
+    axes[2].set_ylabel(r"slope $\alpha$")
     for ax in axes:
-        ax.legend(fontsize=6)
-    fig.suptitle("Chapter 3 convergence (galsph): slope of sigma(r) against N and time",
-                 fontsize=9)
+        ax.legend(fontsize=5)
+    fig.suptitle("Chapter 3 convergence (galsph): slope of sigma(r) against N, local slope "
+                 "against r/h, slope against time", fontsize=9)
     fig.tight_layout()
-    return fig, frame, "galsph convergence chart (no thesis figure); N as listed in the CSV"
+    out = pd.concat([frame, local], ignore_index=True)
+    return fig, out, "galsph convergence chart (no thesis figure); N as listed in the CSV"
 
 
 FIGURES = {f"fig3_{k}": globals()[f"fig3_{k}"] for k in range(1, 17)}
