@@ -1,6 +1,6 @@
-# The default configuration: the whole reproduction sized for 2 cores, 433 jobs; 414 took 48
-# minutes before the zooms of Fig 6.7, the zoom convergence and Chapter 2 at the thesis's
-# resolutions, which add about 26 (estimated, about 74 in all; see the README).
+# The default configuration: the whole reproduction sized for 2 cores, 433 jobs. From a clean
+# folder they took 71 min 54 s on the 2-vCPU AMD EPYC (2026-12-23, f0342be): over the hour
+# (benchmarks/2026-12-23-default-workflow).
 profile: default
 # Shock tubes: every table and figure of thesis Chapter 2 (Sections 2.3-2.5) and the studies
 # past it. Every key of a sweep but `name` lists values; the sweep runs every combination. All
