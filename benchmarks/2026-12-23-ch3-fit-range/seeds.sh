@@ -1,6 +1,7 @@
 #!/bin/bash
 # More runs of one scene, one after another on one thread, measured like run.sh's.
-# Usage: seeds.sh OUTDIR SCENE N SEED...   (this study: sp-clumps0.1 50000 2 3; sp-clumps0.1 200000 1)
+# Usage: seeds.sh OUTDIR SCENE N SEED...   (this study: sp-clumps0.1 at 50000 and 100000,
+# seeds 2 3; at 200000, seeds 1 2 3)
 set -euo pipefail
 out=${1:?OUTDIR}; scene=${2:?SCENE}; n=${3:?N}; shift 3
 mkdir -p "$out/dispersion" "$out/logs"
