@@ -54,3 +54,17 @@ def test_convergence_chart_collects_slopes(tmp_path):
     local = frame[frame.kind == "local"]
     np.testing.assert_allclose(local.groupby("n_particles").slope.median(), [0.6, 0.5, 0.45])
     np.testing.assert_allclose(local.r_over_h, local["size"] / 0.01)
+
+
+def test_convergence_chart_groups_seeds_by_the_n_asked_for(tmp_path):
+    """Clumps give each seed a slightly different particle count: seeds 1 and 2 of a 1e4 run
+    (9965 and 10037 particles) are one point of the slope against N."""
+    paths = []
+    for seed, n, slope in ((1, 9965, 0.5), (2, 10037, 0.4), (1, 20051, 0.45)):
+        p = tmp_path / f"d{seed}_{n}.csv"
+        _table("sp-clumps0.1", n, slope).assign(seed=seed).to_csv(p, index=False)
+        paths.append(p)
+    fig, frame, _ = ch3.ch3_convergence(paths)
+    fits = frame[frame.kind == "fit"]
+    assert sorted(fits.n_nominal.unique()) == [10000, 20000]
+    assert fits[fits.n_nominal == 10000].slope.mean() == pytest.approx(0.45)

@@ -687,8 +687,10 @@ def ch3_convergence(dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX, **_):
     """Slope against N at each scene's measurement time (mean over seeds, bars: their scatter,
     or the fit error for one seed; dashes: the thesis's alpha), the local slope of sigma(r)
     against r / h (what depends on r / h at every N is the kernel's, not the gas's), and the
-    slope against time, for every scene run at more than one N.  The CSV holds every run's fit
-    (`kind` fit) and local slopes (`kind` local)."""
+    slope against time, for every scene run at more than one N.  Seeds are grouped by the N
+    asked for (`n_nominal`: the particle number to 2 significant digits; clumps give each seed
+    a slightly different count).  The CSV holds every run's fit (`kind` fit) and local slopes
+    (`kind` local)."""
     plt = _plt()
 
     disp = load_dispersion(dispersion)
@@ -699,41 +701,44 @@ def ch3_convergence(dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX, **_):
         c = c.sort_values("size")
         a, e, npts, lo, hi = run_slope(c, fit_min_h, fit_max)
         t_measure = scene_spec(scene)["t_measure"]
-        rows.append({"kind": "fit", "scene": scene, "seed": seed, "n_particles": n, "time": t,
-                     "slope": a, "fit_error": e, "fit_points": npts, "fit_lo": lo, "fit_hi": hi,
-                     "t_measure": t_measure, "alpha_thesis": thesis.get(scene, math.nan)})
+        nominal = int(float(f"{n:.2g}"))
+        rows.append({"kind": "fit", "scene": scene, "seed": seed, "n_particles": n,
+                     "n_nominal": nominal, "time": t, "slope": a, "fit_error": e,
+                     "fit_points": npts, "fit_lo": lo, "fit_hi": hi, "t_measure": t_measure,
+                     "alpha_thesis": thesis.get(scene, math.nan)})
         if np.isclose(t, t_measure):
             h = float(c["h_shocked"].iloc[0])
             local.append(pd.DataFrame({
-                "kind": "local", "scene": scene, "seed": seed, "n_particles": n, "time": t,
+                "kind": "local", "scene": scene, "seed": seed, "n_particles": n,
+                "n_nominal": nominal, "time": t,
                 "size": c["size"].values, "r_over_h": c["size"].values / h,
                 "slope": local_slopes(c["size"].values, c["sigma"].values),
                 "t_measure": t_measure}))
     frame = pd.DataFrame(rows)
     fig, axes = plt.subplots(1, 3, figsize=(14, 4))
-    multi = frame.groupby("scene").n_particles.nunique()
+    multi = frame.groupby("scene").n_nominal.nunique()
     at_measure = frame[np.isclose(frame.time, frame.t_measure)]
     local = pd.concat(local, ignore_index=True) if local else pd.DataFrame(
-        columns=["scene", "seed", "n_particles", "r_over_h", "slope"])
-    nmax = frame.n_particles.max()
+        columns=["scene", "seed", "n_nominal", "size", "r_over_h", "slope"])
+    nmax = frame.n_nominal.max()
     for k, scene in enumerate(multi[multi > 1].index):
         color = f"C{k}"
-        g = at_measure[at_measure.scene == scene].groupby("n_particles")
+        g = at_measure[at_measure.scene == scene].groupby("n_nominal")
         mean, spread = g.slope.mean(), g.slope.std(ddof=1)
         spread = spread.where(g.seed.nunique() > 1, g.fit_error.mean())
         axes[0].errorbar(mean.index, mean.values, spread.values, marker="o", capsize=2,
                          label=scene, color=color)
         if scene in thesis:
             axes[0].axhline(thesis[scene], color=color, ls="--", lw=0.8)
-        for n, g in local[local.scene == scene].groupby("n_particles"):
-            m = g.groupby("r_over_h").slope.mean()
-            axes[1].plot(m.index, m.values, marker=".", color=color,
-                         alpha=0.3 + 0.7 * n / nmax, label=f"{scene} N={n}")
+        for n, g in local[local.scene == scene].groupby("n_nominal"):
+            m = g.groupby("size")[["r_over_h", "slope"]].mean()
+            axes[1].plot(m.r_over_h, m.slope, marker=".", color=color,
+                         alpha=0.3 + 0.7 * n / nmax, label=f"{scene} N={n:.2g}")
         first = frame[(frame.scene == scene) & (frame.seed == frame.seed.min())]
-        for n, g in first.groupby("n_particles"):
+        for n, g in first.groupby("n_nominal"):
             g = g.sort_values("time")
             axes[2].plot(g.time, g.slope, marker="o", color=color,
-                         alpha=0.3 + 0.7 * n / nmax, label=f"{scene} N={n}")
+                         alpha=0.3 + 0.7 * n / nmax, label=f"{scene} N={n:.2g}")
     axes[0].set_xscale("log")
     axes[0].set_xlabel("N particles")
     axes[0].set_ylabel(r"slope $\alpha$ at the measurement time")
