@@ -95,21 +95,26 @@ def load_dispersion(paths):
                      ignore_index=True)
 
 
+def _curve_range(curve, fit_min_h, fit_max):
+    """`fit_range` of a curve (size, sigma, h_shocked)."""
+    return fit_range(curve["size"].values, curve["sigma"].values,
+                     float(curve["h_shocked"].iloc[0]), fit_min_h, max_size=fit_max)
+
+
 def run_slope(curve, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX):
     """(slope, fit error, points, fit range low, high) of one run's sigma(r) at one time, over
     `fit_range` (NaN where fewer than 3 sizes lie in it)."""
-    r, sigma = curve["size"].values, curve["sigma"].values
-    lo, hi = fit_range(r, sigma, float(curve["h_shocked"].iloc[0]), fit_min_h,
-                       max_size=fit_max)
-    alpha, err, n = fit_slope(r, sigma, lo, hi)
+    lo, hi = _curve_range(curve, fit_min_h, fit_max)
+    alpha, err, n = fit_slope(curve["size"].values, curve["sigma"].values, lo, hi)
     return alpha, err, n, lo, hi
 
 
 def fitted(curve, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX):
-    """Which sizes of a curve (size, sigma, h_shocked) `run_slope` fits."""
-    _, _, _, lo, hi = run_slope(curve, fit_min_h, fit_max)
-    r = curve["size"].values
-    return (r >= lo * (1 - 1e-12)) & (r <= hi * (1 + 1e-12)) & np.isfinite(curve["sigma"].values)
+    """Which sizes of a curve `run_slope` fits (those fit_slope keeps between the range's ends)."""
+    lo, hi = _curve_range(curve, fit_min_h, fit_max)
+    r, sigma = curve["size"].values, curve["sigma"].values
+    return ((r >= lo * (1 - 1e-12)) & (r <= hi * (1 + 1e-12)) & np.isfinite(sigma)
+            & (sigma > 0))
 
 
 def _curve(disp, scene, time=None, component="x", seed=None, n=None):
