@@ -1,9 +1,14 @@
-# The default configuration: the whole reproduction sized for 2 cores, 433 jobs. From a clean
-# folder they took 71 min 54 s on the 2-vCPU AMD EPYC (2026-12-23, f0342be): over the hour
-# (benchmarks/2026-12-23-default-workflow).
+# The default configuration: the whole reproduction sized for 2 cores, 425 jobs. Every job runs
+# one thread, two jobs at a time: in the timing of 2026-12-23 (433 jobs, 71 min 54 s, over the
+# hour; benchmarks/2026-12-23-default-workflow) the two-thread jobs kept 1.0-1.7 of the two cores
+# busy (disk runs 1.33, H2 1.0), so two one-thread jobs side by side do more per hour. Results do
+# not depend on the thread count. To give one job more threads: `--set-threads disk_T50=2`.
 profile: default
 # Shock tubes: every table and figure of thesis Chapter 2 (Sections 2.3-2.5) and the studies
-# past it. Every key of a sweep but `name` lists values; the sweep runs every combination. All
+# past it. Three optional sweeps (6.5 job-minutes) left the default for the hour, and their figures
+# are drawn without them: mach-scan (Table 2.1 to Mach 80) and fig2.5-long run in
+# config/thesis.yaml; Fig 2.7 at resolutions 4 and 6 in the thesis's box (too coarse for it) is
+# there at 6-12. Every key of a sweep but `name` lists values; the sweep runs every combination. All
 # keys: workflow/schemas/config.schema.yaml.
 # At the thesis's resolutions (8 particles per unit length for Section 2.4 and Figs 2.2-2.6,
 # 11 for Figs 2.8-2.11, 6-12 for Fig 2.7) on a quarter of its cross-section: `half_width: [0.5]`
@@ -13,8 +18,8 @@ profile: default
 # times less CPU (benchmarks/2026-12-21-ch2-failures/half_width; the 3 others are cells that
 # a 1e-6 d displacement of the lattice moves further in either box). config/thesis.yaml keeps
 # the thesis's box.
-# Resolution 4 stays where it serves a chart across resolutions (Fig 2.7, the speed charts, the
-# Courant limits). Every tube holds h to at least 30 neighbours (experiments.shocktube
+# Resolution 4 stays where it serves a chart across resolutions (the speed charts, the Courant
+# limits). Every tube holds h to at least 30 neighbours (experiments.shocktube
 # MIN_NEIGHBOURS; without it XSPH's Mach 20 gas, compressed in x only, stacks into columns and
 # runs away to 28 times the analytic density: fig2.9-eq27 below).
 shocktube:
@@ -35,26 +40,17 @@ shocktube:
     - {name: table2.3, scheme: [xsph], lattice: [offset], eos: [isothermal], v0: [1, 5],
        resolution: [8], t_end_v0: [2], alpha: [0, 1],
        epsilon: [0.0, 0.2, 0.4, 0.6, 0.8, 1.0], half_length: [auto], half_width: [0.5]}
-    # Table 2.1 carried on to Mach 80 (results/figures/ch2_penetration_mach.png)
-    - {name: mach-scan, scheme: [sph, xsph, asph, axsph], lattice: [offset],
-       eos: [isothermal], v0: [40], resolution: [8], t_end_v0: [4], half_length: [auto],
-       half_width: [0.5]}
     - {name: fig2.2-alpha0, scheme: [sph, xsph], lattice: [offset], eos: [isothermal], v0: [1],
        resolution: [8], t_end: [1], alpha: [0], epsilon: [1.0], half_width: [0.5]}
     - {name: fig2.2-alpha1, scheme: [sph, asph], lattice: [offset], eos: [isothermal], v0: [1],
        resolution: [8], t_end: [1], half_width: [0.5]}
     - {name: fig2.4, scheme: [xsph], lattice: [offset], eos: [isothermal], v0: [5],
        resolution: [8], t_end_v0: [2], half_width: [0.5]}
-    - {name: fig2.5-long, scheme: [asph, axsph], lattice: [offset], eos: [isothermal], v0: [20],
-       resolution: [8], t_end_v0: [8], half_length: [auto], half_width: [0.5]}
     - {name: fig2.6, scheme: [asph], lattice: [cubic], eos: [isothermal], v0: [5],
        resolution: [8], t_end_v0: [4], half_length: [auto], half_width: [0.5]}
-    # Fig 2.7 at the thesis's 8-12 in the narrow box, and at 4 and 6 (too coarse for it) in the
-    # thesis's
+    # Fig 2.7 at the thesis's 8-12 in the narrow box
     - {name: fig2.7, scheme: [asph], lattice: [unaligned], eos: [isothermal], v0: [5],
        resolution: [8, 10, 12], t_end_v0: [4], half_length: [auto], half_width: [0.5]}
-    - {name: fig2.7-coarse, scheme: [asph], lattice: [unaligned], eos: [isothermal], v0: [5],
-       resolution: [4, 6], t_end_v0: [4], half_length: [auto]}
     - {name: fig2.8, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
        eos: [isothermal], v0: [1], resolution: [11], t_end: [1], half_width: [0.5]}
     - {name: fig2.9, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
@@ -91,10 +87,10 @@ chapter2:
 # settled run at 1e5,
 # a few seconds per set of initial conditions on 2 cores.
 settle:
-  threads: 2
+  threads: 1
   fig4_2_n: 100000
 ics:
-  threads: 2
+  threads: 1
   sets:
     - {name: T10, n: 100000, temperature: 10}
     - {name: T50, n: 200000, temperature: 50}  # the thesis too runs 50 K finer (4e6 to 1e6)
@@ -118,7 +114,7 @@ disk:
   # (the 50 K runs T50 and T50-tracks at 2e5, the thesis's 4e6 / 20):
   # enough to show the spiral shocks, the temperature dependence of the arm contrast and the
   # spurs of Chapter 4 (see the issue notes for the convergence check against N).
-  threads: 2
+  threads: 1
   integrator: leapfrog
   runs:
     - {name: T10, ics: T10, temperature: 10, t_end: 100, snapshot_every: 10}
@@ -156,7 +152,7 @@ disk:
 # minutes; benchmarks/2026-12-21-zoom-clouds) no longer fits the hour beside Chapter 2's
 # failure map and neighbour-floor runs.
 zoom:
-  threads: 2
+  threads: 1
   runs:
     - {name: fig7.3, run: T50, time: 100, start: 80, centre: [5.15, 5.15], frame: pattern,
        size: 0.3, factor: 80}
@@ -184,7 +180,7 @@ chapter3:
 # sub-steps) on the 50 K run at 10 Myr and at 2 Myr snapshots; the fraction against N from the
 # Chapter 4 convergence runs. About a minute per 1e5-particle post-processing on 2 cores.
 h2:
-  threads: 2
+  threads: 1
   model: {recombination_efficiency: 0.3, zeta_cr: 6.0e-18, zeta_diss0: 4.17e-11, dust: true,
           column: scale-height, column_time: previous, substeps: 1}
   runs: [T10, T50, T100, T1000, T10000, two-phase, N2-T100, N2-T10000, T50-section,
@@ -218,7 +214,7 @@ chapter4:
          n2_t100: N2-T100, n2_t10000: N2-T10000, tracks: T50-tracks}
   convergence: [conv-T50-n25000, conv-T50-n50000, conv-T50-n100000, T50]
   settled: 100000
-  threads: 2
+  threads: 1
 # Molecular cloud catalogues and their figures (thesis Sections 5.4, 6.2.1-6.2.3;
 # workflow/rules/clumps.smk; every key: workflow/schemas/config.schema.yaml). CF1 and CF2 on the
 # two-phase and 50 K runs at 100 Myr and the two-phase run at 200 Myr, 5 pc cells, thresholds
@@ -229,7 +225,7 @@ chapter4:
 # (results/tables/clumps_resolution.csv) sets the 50 K catalogues at 2.5e4, 5e4, 1e5 and 2e5 side
 # by side.
 clumps:
-  threads: 2
+  threads: 1
   catalogues:
     - {run: two-phase, time: 100, method: cf1}
     - {run: two-phase, time: 100, method: cf2}

@@ -189,6 +189,12 @@ def ch2_targets():
 
 # --- disk runs (workflow/rules/disk.smk) ---------------------------------------------------------
 
+# Settling, initial conditions, disk runs and zooms start before the shock tubes when both are
+# ready: they are the workflow's longest chain (settle, ICs, the two-phase disk, its zoom, H2,
+# catalogues: ~10 min on one core), and the ~200 tubes fill the other core around it instead of
+# leaving a long zoom alone at the end.
+LONG_CHAIN_PRIORITY = 1
+
 DISK = config["disk"]
 DISK_RUNS = {r["name"]: r for r in DISK["runs"]}
 if len(DISK_RUNS) < len(DISK["runs"]):

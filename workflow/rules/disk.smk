@@ -27,6 +27,7 @@ for _name, _run in DISK_RUNS.items():
             options=disk_options(_run),
             out_dir=lambda wildcards, output: os.path.dirname(output[0]),
         threads: DISK["threads"]
+        priority: LONG_CHAIN_PRIORITY
         resources:
             mem_mb=DISK["mem_mb"],
             runtime=DISK["runtime"],

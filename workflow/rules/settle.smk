@@ -30,6 +30,7 @@ rule settle:
         spiral_ramp=(f"--spiral-ramp {SETTLE['spiral_ramp']}"
                      if SETTLE["spiral_ramp"] is not None else ""),
     threads: SETTLE["threads"]
+    priority: LONG_CHAIN_PRIORITY
     resources:
         mem_mb=SETTLE["mem_mb"],
         runtime=SETTLE["runtime"],
@@ -58,6 +59,7 @@ rule ics:
         scale_height=ICS["scale_height"],
         dispersion=ICS["dispersion"],
     threads: ICS["threads"]
+    priority: LONG_CHAIN_PRIORITY
     resources:
         mem_mb=ICS["mem_mb"],
         runtime=ICS["runtime"],

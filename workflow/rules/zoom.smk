@@ -39,6 +39,7 @@ for _name, _zoom in ZOOM_RUNS.items():
             run_dir=lambda wildcards, input: os.path.dirname(input.time),
             out_dir=lambda wildcards, output: os.path.dirname(output.report),
         threads: ZOOM["threads"]
+        priority: LONG_CHAIN_PRIORITY
         resources:
             mem_mb=ZOOM["mem_mb"],
             runtime=ZOOM["runtime"],
