@@ -113,6 +113,12 @@ TABLE = [
                         "--out-dir", "/sys/galsph/d"], ["--out-dir", "cannot create files"]),
     ("disk-out-read-only", ["disk", "--ics", "{f}/ics.nc", "--temperature", "50", "--t-end",
                             "10", "--out-dir", "ro/d"], ["--out-dir", "cannot create files"]),
+    ("disk-gravity-theta", ["disk", "--ics", "{f}/ics.nc", "--temperature", "50", "--t-end",
+                            "10", "--out-dir", "d", "--self-gravity", "--gravity-theta", "1.6"],
+     ["--gravity-theta 1.6", "(0, 1.5]"]),
+    ("disk-gravity-theta-alone", ["disk", "--ics", "{f}/ics.nc", "--temperature", "50",
+                                  "--t-end", "10", "--out-dir", "d", "--gravity-theta", "0.5"],
+     ["--gravity-theta needs --self-gravity"]),
     # chapter2
     ("chapter2-history-text", ["chapter2", "table2_1", "--out", "t.csv", "--histories",
                                "{f}/text.nc"], ["--histories", "not a readable netCDF"]),

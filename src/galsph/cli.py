@@ -920,6 +920,11 @@ def _add_disk(subparsers):
                    help="signal speed of the Courant condition: c + beta max|mu| (phantom, "
                    "default) or c + h|div v| + 1.2 (alpha c + beta max|mu|) (monaghan1989, "
                    "the engine's default elsewhere; benchmarks/2026-12-18-signal-speed/)")
+    p.add_argument("--self-gravity", action="store_true",
+                   help="the gas's own gravity (Barnes-Hut tree, softened by each particle's h; "
+                   "thesis Section 7.2) besides the galactic potential")
+    p.add_argument("--gravity-theta", type=float, metavar="THETA",
+                   help="opening angle of the gravity tree, 0 < THETA <= 1.5 (default 0.5)")
     _add_long_run_options(p)
     p.set_defaults(run=_run_disk, parser=p)
 
@@ -936,9 +941,15 @@ def _run_disk(args):
     _finite_number(p, "--snapshot-every", args.snapshot_every, 0.0)
     _finite_number(p, "--checkpoint-every", args.checkpoint_every, 0.0)
     _optional_numbers(p, args, {"alpha": (0.0, False), "courant": (0.0, True)})
+    if args.gravity_theta is not None:
+        if not 0.0 < args.gravity_theta <= 1.5:
+            p.error(f"--gravity-theta {args.gravity_theta:g}: must lie in (0, 1.5]")
+        if not args.self_gravity:
+            p.error("--gravity-theta needs --self-gravity")
     out_dir = _checked_out_dir(p, args.out_dir)
     _set_threads(p, args.threads)
 
+    from galsph import units
     from galsph.errors import InputError, SimulationError
     from galsph.experiments.disk import ICS_KIND, ICS_VARIABLES, run_disk, snapshot_times
 
@@ -963,6 +974,8 @@ def _run_disk(args):
                          integrator=args.integrator, alpha=args.alpha, courant=args.courant,
                          force_criterion=args.force_criterion,
                          signal_speed=args.signal_speed,
+                         gravitational_constant=units.G if args.self_gravity else None,
+                         gravity_theta=args.gravity_theta,
                          checkpoint_every=args.checkpoint_every,
                          progress=sys.stderr.isatty() if args.progress is None else args.progress)
     except InputError as err:

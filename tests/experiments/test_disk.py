@@ -2,7 +2,9 @@
 import numpy as np
 import pytest
 import xarray as xr
+import yaml
 
+from galsph import units
 from galsph.errors import InputError
 from galsph.experiments.disk import run_disk, snapshot_path
 from galsph.io import read_dataset
@@ -79,11 +81,14 @@ def test_bad_input_writes_nothing(tmp_path, kwargs, match):
     assert not (tmp_path / "out").exists()
 
 
-def test_killed_run_resumes_to_the_same_snapshots(tmp_path, monkeypatch):
+@pytest.mark.parametrize("options", [{}, {"gravitational_constant": units.G}],
+                         ids=["", "self-gravity"])
+def test_killed_run_resumes_to_the_same_snapshots(tmp_path, monkeypatch, options):
     """Killed at its third snapshot, its snapshots then deleted, the run resumes from its
     checkpoint and ends with every snapshot equal to an uninterrupted run's."""
     ics = tiny_ics()
-    straight = run_disk(ics, tmp_path / "a", t_end=6.0, snapshot_every=2.0, temperature=1e3)
+    straight = run_disk(ics, tmp_path / "a", t_end=6.0, snapshot_every=2.0, temperature=1e3,
+                        **options)
     import galsph.experiments.disk as disk
     real_write = disk.write_dataset
     calls = []
@@ -95,16 +100,35 @@ def test_killed_run_resumes_to_the_same_snapshots(tmp_path, monkeypatch):
         return real_write(ds, path)
     monkeypatch.setattr(disk, "write_dataset", dies_at_third_snapshot)
     with pytest.raises(KeyboardInterrupt):
-        run_disk(ics, tmp_path / "b", t_end=6.0, snapshot_every=2.0, temperature=1e3)
+        run_disk(ics, tmp_path / "b", t_end=6.0, snapshot_every=2.0, temperature=1e3,
+                 **options)
     monkeypatch.setattr(disk, "write_dataset", real_write)
     assert list((tmp_path / "b" / "checkpoints").glob("*.h5"))
     for path in (tmp_path / "b").glob("snapshot_*.nc"):
         path.unlink()  # as Snakemake does with the outputs of a job it runs again
-    resumed = run_disk(ics, tmp_path / "b", t_end=6.0, snapshot_every=2.0, temperature=1e3)
+    resumed = run_disk(ics, tmp_path / "b", t_end=6.0, snapshot_every=2.0, temperature=1e3,
+                       **options)
     assert not (tmp_path / "b" / "checkpoints").exists()
     for a, b in zip(straight, resumed):
         da, db = read_dataset(a), read_dataset(b)
         xr.testing.assert_equal(da, db)  # values bit for bit (attrs such as `created` aside)
+
+
+def test_self_gravity_is_recorded_and_pulls_the_gas(tmp_path):
+    """`gravitational_constant` reaches the engine and the snapshot's configuration; the gas's
+    own pull (2e9 Msun, Fig 7.1's disk mass, in a ring at R = 7-8 kpc) flattens the layer
+    against the run without it."""
+    ics = tiny_ics()
+    ics["mass"] = ics["mass"] * 20.0
+    plain = read_dataset(run_disk(ics, tmp_path / "a", t_end=4.0, snapshot_every=4.0,
+                                  temperature=1e3)[-1])
+    pulled = read_dataset(run_disk(ics, tmp_path / "b", t_end=4.0, snapshot_every=4.0,
+                                   temperature=1e3, gravitational_constant=units.G)[-1])
+    config = yaml.safe_load(pulled.attrs["config"])
+    assert config["sph"]["gravitational_constant"] == units.G
+    assert yaml.safe_load(plain.attrs["config"])["sph"]["gravitational_constant"] is None
+    flattening = float(np.mean(pulled["z"] ** 2) / np.mean(plain["z"] ** 2))
+    assert flattening < 0.99
 
 
 

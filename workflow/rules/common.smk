@@ -217,6 +217,10 @@ def disk_options(run):
     options = ["--two-phase"] if run.get("two_phase") else [f"--temperature {run['temperature']}"]
     options += [f"--t-end {run['t_end']}", f"--snapshot-every {run['snapshot_every']}",
                 f"--integrator {run.get('integrator', DISK['integrator'])}"]
+    if run.get("self_gravity"):
+        options.append("--self-gravity")
+        if "gravity_theta" in run:
+            options.append(f"--gravity-theta {run['gravity_theta']}")
     return " ".join(options)
 
 

@@ -114,6 +114,8 @@ properties:
             t_end: {type: number, exclusiveMinimum: 0, description: end time (Myr)}
             snapshot_every: {type: number, exclusiveMinimum: 0, description: snapshot interval (Myr)}
             integrator: {enum: [rk2, leapfrog]}
+            self_gravity: {type: boolean, default: false, description: "the gas's own gravity (galsph disk --self-gravity; Section 7.2)"}
+            gravity_theta: {type: number, exclusiveMinimum: 0, maximum: 1.5, description: "opening angle of the gravity tree (default 0.5)"}
           oneOf:
             - {required: [temperature]}
             - {required: [two_phase], properties: {two_phase: {const: true}}}

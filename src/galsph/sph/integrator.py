@@ -41,8 +41,9 @@ import yaml
 from numba import njit, prange
 
 from ..errors import InputError, SimulationError
+from ..gravity import tree as gravity_tree  # a module: galsph.gravity.tree imports sph.neighbours
 from ..io import read_checkpoint, write_checkpoint
-from .boundaries import PERIODIC, REFLECTIVE, Box, wrap_periodic
+from .boundaries import OPEN, PERIODIC, REFLECTIVE, Box, wrap_periodic
 from .density import NEED_WIDER, OK, SLACK, density_from_h, density_pass, density_wider
 from .eos import eos_pass
 from .forces import force_pass
@@ -309,6 +310,14 @@ BAD_VALUE = {1: "non-finite acceleration", 2: "non-finite du/dt", 3: "non-positi
              "density", 4: "smoothing length collapsed below the floor h_min", 5: "non-positive internal energy"}
 
 
+def fresh_timers(params):
+    """Wall seconds per part of `Simulation.evaluate`: gravity only with self-gravity."""
+    names = ["neighbours", "density", "force"]
+    if params.gravitational_constant is not None:
+        names.append("gravity")
+    return dict.fromkeys(names + ["integrate"], 0.0)
+
+
 class Simulation:
     """An SPH run: particles, parameters, box and optional external force.
 
@@ -350,6 +359,9 @@ class Simulation:
         if not (np.all(np.isfinite(x)) and np.all(np.isfinite(v))):
             raise ValueError("positions and velocities must be finite")
         kind, lo, hi = self.box.arrays()[:3]
+        if p.gravitational_constant is not None and np.any(kind != OPEN):
+            raise ValueError("self-gravity needs a box open on every axis (no periodic or "
+                             "mirror images of the potential)")
         for a in np.flatnonzero(kind == REFLECTIVE):
             if np.any((x[:, a] < lo[a]) | (x[:, a] > hi[a])):
                 raise ValueError(f"particles lie outside the reflective walls on axis "
@@ -386,7 +398,7 @@ class Simulation:
         self.n_rebuilds = 0
         self.n_recollections = 0
         self.n_woken = 0
-        self.timers = {"neighbours": 0.0, "density": 0.0, "force": 0.0, "integrate": 0.0}
+        self.timers = fresh_timers(p)
 
         zeros3 = lambda: np.zeros((n, 3))  # noqa: E731
         self.id, self.mass, self.fixed, self.cs = ids, mass, fixed, cs
@@ -545,6 +557,12 @@ class Simulation:
                    self.h, hinv, wnorm, gnorm, self.rho, c, p_over_rho2, self.alpha,
                    p.beta_fixed, self.bin, signs, offsets, p.xsph_epsilon, self.acc, self.dudt,
                    self.xsph, self.mu_max, self.neighbour_bin)
+        t_hydro = time.perf_counter()
+        if p.gravitational_constant is not None and idx.size:
+            g_acc, _, _ = self._gravity_tree().gravity(p.gravity_theta, active,
+                                                       p.gravitational_constant)
+            self.acc[idx] += g_acc[idx]
+        t_grav = time.perf_counter()
         acc_step = self.acc  # what the force criterion of the bins sees (rows idx are read)
         if self.external is not None and idx.size:
             if p.force_criterion == "hydro":
@@ -578,9 +596,18 @@ class Simulation:
         t_end = time.perf_counter()
         self.timers["neighbours"] += (t_nb - t_pred) + (t_nb2 - t_dens)
         self.timers["density"] += t_dens - t_nb
-        self.timers["force"] += t_force - t_nb2
+        self.timers["force"] += (t_force - t_nb2) - (t_grav - t_hydro)
+        if p.gravitational_constant is not None:
+            self.timers["gravity"] += t_grav - t_hydro
         self.timers["integrate"] += (t_pred - t_start) + (t_end - t_force)
         return idx.size
+
+    def _gravity_tree(self):
+        """The self-gravity tree of the current positions, softened by h or the fixed
+        `gravity_softening`."""
+        p = self.params
+        soft = self.h if p.gravity_softening is None else p.gravity_softening
+        return gravity_tree.GravityTree(self.x, self.mass, soft)
 
     def _account_external(self, tick, idx, xa, ax, ay, az):
         """Add to `ext_impulse` what the external field gave, per unit mass, to the particles
@@ -681,8 +708,14 @@ class Simulation:
         return (self.mass[:, None] * self.ext_impulse).sum(axis=0)
 
     def total_energy(self):
-        """Kinetic + thermal (+ external potential if it has `phi`) energy."""
+        """Kinetic + thermal (+ external potential if it has `phi`, + the self-gravity's,
+        1/2 sum m phi by the run's tree) energy."""
         e = 0.5 * np.sum(self.mass * np.sum(self.v ** 2, axis=1)) + np.sum(self.mass * self.u)
+        p = self.params
+        if p.gravitational_constant is not None:
+            _, phi, _ = self._gravity_tree().gravity(p.gravity_theta,
+                                                     g=p.gravitational_constant)
+            e += 0.5 * np.sum(self.mass * phi)
         if self.external is not None and hasattr(self.external, "phi"):
             e += np.sum(self.mass * self.external.phi(self.x[:, 0], self.x[:, 1], self.x[:, 2],
                                                       self.time))
@@ -751,7 +784,7 @@ class Simulation:
         sim.n_recollections = int(attrs["n_recollections"])
         sim.n_woken = int(attrs.get("n_woken", 0))  # checkpoints from before the wake-up
         sim.h_floor = float(attrs["h_floor"])
-        sim.timers = {"neighbours": 0.0, "density": 0.0, "force": 0.0, "integrate": 0.0}
+        sim.timers = fresh_timers(params)
         for name in SINCE_EXTERNAL_BOOKKEEPING:
             arrays.setdefault(name, np.zeros((sim.n, 4)))
         for name in SINCE_NEIGHBOUR_FLOOR:

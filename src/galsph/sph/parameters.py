@@ -70,6 +70,13 @@ class SPHParameters:
       leaf_size       particles per tree leaf
       h_min           a smoothing length below this stops the run (collapse guard); None means
                       1e-6 of the smallest initial h
+      gravitational_constant  G in the run's units: self-gravity by the Barnes-Hut tree of
+                      `galsph.gravity`, softened by each particle's h (None, the default: none;
+                      `galsph.units.G` for kpc, Msun and km/s)
+      gravity_theta   the tree's opening angle theta (0.5; 0 < theta <= 1.5)
+      gravity_softening  one fixed softening length for every particle instead of its h (None,
+                      the default: h, Price & Monaghan 2007, without their grad-h terms, as the
+                      engine's SPH forces have none)
     """
 
     ndim: int = 3
@@ -101,6 +108,9 @@ class SPHParameters:
     rebuild_growth: float = 0.25
     leaf_size: int = 32
     h_min: float | None = None
+    gravitational_constant: float | None = None
+    gravity_theta: float = 0.5
+    gravity_softening: float | None = None
 
     def __post_init__(self):
         def bad(name, why):
@@ -144,6 +154,12 @@ class SPHParameters:
             bad("limiter_levels", "must be >= 1")
         if self.leaf_size < 2:
             bad("leaf_size", "must be >= 2")
+        if self.gravitational_constant is not None and not self.gravitational_constant > 0.0:
+            bad("gravitational_constant", "must be > 0 (None: no self-gravity)")
+        if not 0.0 < self.gravity_theta <= 1.5:
+            bad("gravity_theta", "must lie in (0, 1.5]")
+        if self.gravity_softening is not None and not self.gravity_softening > 0.0:
+            bad("gravity_softening", "must be > 0 (None: each particle's h)")
         if not (isinstance(self.min_neighbours, (int, np.integer)) and self.min_neighbours >= 0):
             bad("min_neighbours", "must be an integer >= 0")
 

@@ -1,0 +1,59 @@
+"""Gravitational softening by the M4 kernel (Price & Monaghan 2007, Appendix A).
+
+A particle of mass m and softening length eps pulls as the mass m W(r, eps) spread by the
+engine's cubic spline (`galsph.sph.kernel`, support 2 eps): beyond 2 eps its force and
+potential are Newton's exactly, inside they are those of the mass the kernel encloses,
+
+    phi(r) = G m g(q) / eps,       a(r) = -G m (r_vec / eps^3) f(q),       q = r / eps,
+
+    g(q) = 2/3 q^2 - 3/10 q^4 + 1/10 q^5 - 7/5                        0 <= q < 1
+           4/3 q^2 - q^3 + 3/10 q^4 - 1/30 q^5 - 8/5 + 1/(15 q)       1 <= q < 2
+           -1/q                                                      q >= 2
+    f(q) = (dg/dq) / q
+         = 4/3 - 6/5 q^2 + 1/2 q^3                                    0 <= q < 1
+           8/3 - 3 q + 6/5 q^2 - 1/6 q^3 - 1/(15 q^3)                 1 <= q < 2
+           1/q^3                                                      q >= 2
+
+(f is the force divided by r, finite at r = 0).  A pair with different softening lengths takes
+the mean of the two kernels, so that the pair forces are equal and opposite and momentum is
+conserved to round-off (the symmetrised form of Price & Monaghan 2007, Section 2).
+"""
+from numba import njit
+
+SUPPORT = 2.0  # softening kernel radius in units of eps: Newtonian beyond
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def force_over_r(q):
+    """f(q): the softened force of a unit mass at q = r/eps, divided by r, in units of 1/eps^3."""
+    if q >= 2.0:
+        return 1.0 / (q * q * q)
+    q2 = q * q
+    if q < 1.0:
+        return 4.0 / 3.0 - 1.2 * q2 + 0.5 * q2 * q
+    return (8.0 / 3.0 - 3.0 * q + 1.2 * q2 - q2 * q / 6.0
+            - 1.0 / (15.0 * q2 * q))
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def potential_shape(q):
+    """g(q): the softened potential of a unit mass at q = r/eps, in units of G/eps (< 0)."""
+    if q >= 2.0:
+        return -1.0 / q
+    q2 = q * q
+    if q < 1.0:
+        return 2.0 / 3.0 * q2 - 0.3 * q2 * q2 + 0.1 * q2 * q2 * q - 1.4
+    return (4.0 / 3.0 * q2 - q2 * q + 0.3 * q2 * q2 - q2 * q2 * q / 30.0 - 1.6
+            + 1.0 / (15.0 * q))
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def pair_terms(r2, eps_i, eps_j):
+    """(F, P) of a pair at squared distance r2: a_i = -G m_j (x_i - x_j) F and
+    phi_i = G m_j P, each the mean of the kernels of eps_i and eps_j."""
+    r = r2 ** 0.5
+    ii = 1.0 / eps_i
+    ij = 1.0 / eps_j
+    f = 0.5 * (force_over_r(r * ii) * ii * ii * ii + force_over_r(r * ij) * ij * ij * ij)
+    p = 0.5 * (potential_shape(r * ii) * ii + potential_shape(r * ij) * ij)
+    return f, p
