@@ -1,15 +1,21 @@
-# The default configuration: the whole reproduction sized for 2 cores, 425 jobs. Every job runs
-# one thread, two jobs at a time: in the timing of 2026-12-23 (433 jobs, 71 min 54 s, over the
-# hour; benchmarks/2026-12-23-default-workflow) the two-thread jobs kept 1.0-1.7 of the two cores
-# busy (disk runs 1.33, H2 1.0), so two one-thread jobs side by side do more per hour. Results do
-# not depend on the thread count. To give one job more threads: `--set-threads disk_T50=2`.
+# The default configuration: the whole reproduction sized for 2 cores, 344 jobs, every job on
+# one thread, two jobs at a time (in the timing of 2026-12-23 the two-thread jobs kept 1.0-1.7
+# of the two cores busy: disk runs 1.33, H2 1.0). Results do not depend on the thread count; to
+# give one job more threads: `--set-threads disk_T50=2`. Timed from a clean folder on the 2-vCPU
+# AMD EPYC (benchmarks/2026-12-24-default-workflow): 425 jobs in 64 min 0 s with the studies
+# past the thesis listed below, which have since gone to config/thesis.yaml; from that run's own
+# job times the 344 left take about 56 min (estimated, not timed).
 profile: default
-# Shock tubes: every table and figure of thesis Chapter 2 (Sections 2.3-2.5) and the studies
-# past it. Three optional sweeps (6.5 job-minutes) left the default for the hour, and their figures
-# are drawn without them: mach-scan (Table 2.1 to Mach 80) and fig2.5-long run in
-# config/thesis.yaml; Fig 2.7 at resolutions 4 and 6 in the thesis's box (too coarse for it) is
-# there at 6-12. Every key of a sweep but `name` lists values; the sweep runs every combination. All
-# keys: workflow/schemas/config.schema.yaml.
+# Shock tubes: every table and figure of thesis Chapter 2 (Sections 2.3-2.5). The studies past
+# it run in config/thesis.yaml (and, small, in config/smoke.yaml), not here. Five have figures
+# of their own, which this configuration does not build (the report says so; 15.4 of the 125
+# job-minutes of the 2026-12-24 timing): failure-map (ch2_failure_map), fig2.9-eq27
+# (ch2_neighbour_floor), speed-mach2 and speed-mach20 (ch2_speed_accuracy_*) and courant
+# (ch2_courant). Three add curves to a thesis figure, drawn here without them (6.5 job-minutes
+# on 2026-12-23): mach-scan (Table 2.1 to Mach 80), fig2.5-long and Fig 2.7 at resolutions 4 and
+# 6 in the thesis's box (too coarse for it; there at 6-12).
+# Every key of a sweep but `name` lists values; the sweep runs every combination. All keys:
+# workflow/schemas/config.schema.yaml.
 # At the thesis's resolutions (8 particles per unit length for Section 2.4 and Figs 2.2-2.6,
 # 11 for Figs 2.8-2.11, 6-12 for Fig 2.7) on a quarter of its cross-section: `half_width: [0.5]`
 # is the periodic box |y|, |z| < 0.5 where the thesis has 1. The lattices of Fig 2.1 repeat
@@ -18,10 +24,9 @@ profile: default
 # times less CPU (benchmarks/2026-12-21-ch2-failures/half_width; the 3 others are cells that
 # a 1e-6 d displacement of the lattice moves further in either box). config/thesis.yaml keeps
 # the thesis's box.
-# Resolution 4 stays where it serves a chart across resolutions (the speed charts, the Courant
-# limits). Every tube holds h to at least 30 neighbours (experiments.shocktube
-# MIN_NEIGHBOURS; without it XSPH's Mach 20 gas, compressed in x only, stacks into columns and
-# runs away to 28 times the analytic density: fig2.9-eq27 below).
+# Every tube holds h to at least 30 neighbours (experiments.shocktube MIN_NEIGHBOURS; without it
+# XSPH's Mach 20 gas, compressed in x only, stacks into columns and runs away to 28 times the
+# analytic density: fig2.9-eq27 in config/thesis.yaml).
 shocktube:
   threads: 1
   sweeps:
@@ -55,31 +60,10 @@ shocktube:
        eos: [isothermal], v0: [1], resolution: [11], t_end: [1], half_width: [0.5]}
     - {name: fig2.9, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
        eos: [isothermal], v0: [10], resolution: [11], t_end: [0.25], half_width: [0.5]}
-    # Fig 2.9 again with eq 2.7's h alone, without the tubes' floor of 30 neighbours
-    # (results/figures/ch2_neighbour_floor.png)
-    - {name: fig2.9-eq27, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
-       eos: [isothermal], v0: [10], resolution: [11], t_end: [0.25], min_neighbours: [0],
-       half_width: [0.5]}
     - {name: fig2.10, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
        eos: [adiabatic], v0: [1], resolution: [11], t_end: [1], half_width: [0.5]}
     - {name: fig2.11, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
        eos: [adiabatic], v0: [10], resolution: [11], t_end: [0.1], half_width: [0.5]}
-    # cost against accuracy in the thesis's box up to resolution 6 (the wall times of a
-    # narrow box would not compare); config/thesis.yaml goes to 8 and 12
-    - {name: speed-mach2, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
-       eos: [isothermal], v0: [1], resolution: [4, 5, 6], t_end: [1],
-       integrator: [rk2, leapfrog], half_length: [auto]}
-    - {name: speed-mach20, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
-       eos: [isothermal], v0: [10], resolution: [4, 5, 6], t_end: [0.25],
-       integrator: [rk2, leapfrog], half_length: [auto]}
-    # where each code fails (results/figures/ch2_failure_map.png): Mach 80 beside the Table 2.4
-    # runs (Mach 2-40), at resolution 8; config/thesis.yaml maps resolutions 4-12
-    - {name: failure-map, scheme: [sph, xsph, asph, axsph], lattice: [unaligned],
-       eos: [isothermal], v0: [40], resolution: [8], t_end_v0: [4], half_length: [auto],
-       half_width: [0.5]}
-    - {name: courant, scheme: [sph], lattice: [unaligned], eos: [isothermal], v0: [10],
-       resolution: [4], t_end: [0.25], integrator: [rk2, leapfrog],
-       courant: [0.3, 0.6, 1.2, 2.4, 4.8], force_factor: [0.25, 1000]}
 chapter2:
   fig2_1_resolution: 8
 # Test-particle settling and SPH initial conditions of the disk (thesis Section 4.5) at 1e5

@@ -5,7 +5,9 @@
 # where one exists); figures galsph does not reproduce give the `reason` instead (observations,
 # diagrams and future work of Chapters 1 and 7, Table 1.1).  Figs 4.7 and 4.12, drawn diagrams
 # in the thesis, are drawn here from data.  `extras:` lists the other figures and tables the
-# default workflow makes beyond the thesis's own.  Checked by tests/test_manifest.py.
+# workflow makes beyond the thesis's own: by the default configuration, or, marked
+# `profile: thesis`, by config/thesis.yaml (and small in config/smoke.yaml) only.  Checked by
+# tests/test_manifest.py.
 figures:
   - id: fig1_1
     thesis: "Fig 1.1"
@@ -512,24 +514,29 @@ figures:
 
 extras:
   - id: ch2_speed_accuracy_mach2
+    profile: thesis
     output: results/figures/ch2_speed_accuracy_mach2.png
     description: "Chapter 2: accuracy against run time of the four codes, Mach 2 isothermal shock"
   - id: ch2_speed_accuracy_mach20
+    profile: thesis
     output: results/figures/ch2_speed_accuracy_mach20.png
     description: "Chapter 2: accuracy against run time of the four codes, Mach 20 isothermal shock"
   - id: ch2_penetration_mach
     output: results/figures/ch2_penetration_mach.png
     description: "Chapter 2: layers of particle penetration against Mach number (Table 2.1 extended to Mach 30, 40)"
   - id: ch2_courant
+    profile: thesis
     output: results/figures/ch2_courant.png
     description: "Chapter 2: accuracy and cost against the Courant and force time-step factors"
   - id: ch2_source_term
     output: results/figures/ch2_source_term.png
     description: "Chapter 2: shock density and width against the alpha source-term factor (Table 2.2 runs)"
   - id: ch2_neighbour_floor
+    profile: thesis
     output: results/figures/ch2_neighbour_floor.png
     description: "Chapter 2: Fig 2.9 (isothermal Mach 20) with and without a neighbour-number floor on h, the cure of XSPH's column runaway"
   - id: ch2_failure_map
+    profile: thesis
     output: results/figures/ch2_failure_map.png
     description: "Chapter 2: where each code fails (guard, shock density, penetration) against Mach number and resolution"
   - id: penetration_calibration

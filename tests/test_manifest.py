@@ -22,17 +22,21 @@ def manifest():
     return yaml.safe_load(MANIFEST.read_text(encoding="utf-8"))
 
 
-@pytest.fixture(scope="module")
-def planned(tmp_path_factory):
-    """Every results/figures and results/tables file the default config plans."""
-    workdir = tmp_path_factory.mktemp("dry")
+def planned_products(workdir, config):
+    """Every results/figures and results/tables file a config plans (a dry run)."""
     result = subprocess.run(
         [str(SNAKEMAKE), "-s", str(REPO / "Snakefile"), "-d", str(workdir), "-n",
-         "--configfile", str(REPO / "config" / "config.yaml")],
+         "--configfile", str(REPO / "config" / config)],
         capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr[-3000:]
     text = result.stdout + result.stderr
     return set(re.findall(r"results/(?:figures|tables)/[A-Za-z0-9_.]+\.(?:png|csv)", text))
+
+
+@pytest.fixture(scope="module")
+def planned(tmp_path_factory):
+    """Every results/figures and results/tables file the default config plans."""
+    return planned_products(tmp_path_factory.mktemp("dry"), "config.yaml")
 
 
 def test_manifest_entries(manifest):
@@ -79,11 +83,23 @@ def test_manifest_matches_the_workflow(manifest, planned):
         assert e["output"] in planned, f"{e['id']}: {e['output']} is not planned"
         if "numbers" in e:
             assert e["numbers"] in planned, f"{e['id']}: {e['numbers']} is not planned"
-    for e in manifest["extras"]:
+    extras = [e for e in manifest["extras"] if e.get("profile") != "thesis"]
+    for e in extras:
         assert e["output"] in planned, f"extra {e['id']}: {e['output']} is not planned"
     listed = ({e["output"] for e in reproduced} | {e["numbers"] for e in reproduced if "numbers" in e}
-              | {e["output"] for e in manifest["extras"]})
+              | {e["output"] for e in extras})
     products = {p for p in planned
                 if p.endswith(".png") or p.startswith("results/tables/")}
     assert products, "the dry run planned no figures or tables"
     assert products <= listed, f"planned but not in the manifest: {sorted(products - listed)}"
+
+
+def test_thesis_profile_extras_are_built_there_only(manifest, planned, tmp_path):
+    """An extra marked `profile: thesis` is planned by config/thesis.yaml and not by the
+    default (so the mark cannot go stale either way)."""
+    marked = [e for e in manifest["extras"] if e.get("profile") is not None]
+    assert marked and all(e["profile"] == "thesis" for e in marked)
+    thesis = planned_products(tmp_path, "thesis.yaml")
+    for e in marked:
+        assert e["output"] not in planned, f"{e['id']} is built by the default: unmark it"
+        assert e["output"] in thesis, f"{e['id']}: config/thesis.yaml does not plan it"

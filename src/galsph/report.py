@@ -136,6 +136,8 @@ def entry_html(entry, root, page_dir, extra=False):
         state, label = "reproduced", "reproduced"
     else:
         state, label = "missing", "not built by this configuration"
+        if entry.get("profile") == "thesis":
+            label += " (config/thesis.yaml builds it)"
     parts.append(f"<h3>{html.escape(title)} <span class='status {state}'>{label}</span>"
                  f" <span class='prov'>{html.escape(ident)}</span></h3>")
     caption = entry.get("description") if extra else entry.get("caption")
