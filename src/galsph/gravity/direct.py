@@ -7,33 +7,40 @@ from ..errors import InputError
 from .softening import pair_terms
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def pair_sum(x, m, eps, i, j0, j1):
+    """Softened pull on particle i of particles j0..j1-1 (i itself skipped), per unit G:
+    (a_x, a_y, a_z, phi), summed in index order."""
+    ax = 0.0
+    ay = 0.0
+    az = 0.0
+    p = 0.0
+    for j in range(j0, j1):
+        if j == i:
+            continue
+        dx = x[i, 0] - x[j, 0]
+        dy = x[i, 1] - x[j, 1]
+        dz = x[i, 2] - x[j, 2]
+        f, pp = pair_terms(dx * dx + dy * dy + dz * dz, eps[i], eps[j])
+        ax -= m[j] * f * dx
+        ay -= m[j] * f * dy
+        az -= m[j] * f * dz
+        p += m[j] * pp
+    return ax, ay, az, p
+
+
 @njit(cache=True, error_model="numpy", parallel=True)
 def _direct(x, m, eps, active, g):
     n = x.shape[0]
     acc = np.zeros((n, 3))
     phi = np.zeros(n)
     for i in prange(n):
-        if not active[i]:
-            continue
-        ax = 0.0
-        ay = 0.0
-        az = 0.0
-        p = 0.0
-        for j in range(n):
-            if j == i:
-                continue
-            dx = x[i, 0] - x[j, 0]
-            dy = x[i, 1] - x[j, 1]
-            dz = x[i, 2] - x[j, 2]
-            f, pp = pair_terms(dx * dx + dy * dy + dz * dz, eps[i], eps[j])
-            ax -= m[j] * f * dx
-            ay -= m[j] * f * dy
-            az -= m[j] * f * dz
-            p += m[j] * pp
-        acc[i, 0] = g * ax
-        acc[i, 1] = g * ay
-        acc[i, 2] = g * az
-        phi[i] = g * p
+        if active[i]:
+            ax, ay, az, p = pair_sum(x, m, eps, i, 0, n)
+            acc[i, 0] = g * ax
+            acc[i, 1] = g * ay
+            acc[i, 2] = g * az
+            phi[i] = g * p
     return acc, phi
 
 
@@ -65,7 +72,12 @@ def checked_inputs(pos, mass, soft, active=None):
         raise InputError("mass must be finite and >= 0")
     if not np.all(np.isfinite(eps) & (eps > 0.0)):
         raise InputError("soft must be finite and > 0")
+    return x, m, eps, checked_active(active, n)
+
+
+def checked_active(active, n):
+    """The active mask as a contiguous bool array (all True if None), or InputError."""
     act = np.ones(n, dtype=np.bool_) if active is None else np.ascontiguousarray(active, bool)
     if act.shape != (n,):
         raise InputError(f"active must have shape ({n},), not {act.shape}")
-    return x, m, eps, act
+    return act

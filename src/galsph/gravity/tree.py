@@ -27,8 +27,7 @@ from numba import njit, prange
 from .. import units
 from ..errors import InputError
 from ..sph.neighbours import build_order, node_ranges, refit, tree_depth
-from .direct import checked_inputs
-from .softening import pair_terms
+from .direct import checked_active, checked_inputs, pair_sum
 
 # work items of the parallel walk: particles are dealt to threads in blocks of this size
 WALK_BLOCK = 64
@@ -163,17 +162,11 @@ def _walk(x, m, eps, active, theta, depth, start, end, box_lo, box_hi, epsmax, m
                     p -= mass[k] * inv_d + 0.5 * dqd * inv5
                     count += 1
                 elif k >= first_leaf:
-                    for j in range(start[k], end[k]):
-                        if j == i:
-                            continue
-                        ex = xi - x[j, 0]
-                        ey = yi - x[j, 1]
-                        ez = zi - x[j, 2]
-                        f, pp = pair_terms(ex * ex + ey * ey + ez * ez, eps[i], eps[j])
-                        ax -= m[j] * f * ex
-                        ay -= m[j] * f * ey
-                        az -= m[j] * f * ez
-                        p += m[j] * pp
+                    lx, ly, lz, lp = pair_sum(x, m, eps, i, start[k], end[k])
+                    ax += lx
+                    ay += ly
+                    az += lz
+                    p += lp
                     count += end[k] - start[k]
                 else:
                     top += 1
@@ -228,9 +221,7 @@ class GravityTree:
         the gravitational constant in the particles' units (default kpc, Msun, km/s)."""
         if not 0.0 < theta <= 1.5:
             raise InputError(f"theta must lie in (0, 1.5], not {theta}")
-        act = np.ones(self.n, dtype=np.bool_) if active is None else np.asarray(active, bool)
-        if act.shape != (self.n,):
-            raise InputError(f"active must have shape ({self.n},), not {act.shape}")
+        act = checked_active(active, self.n)
         acc_s, phi_s, work_s = _walk(self.x, self.m, self.eps, np.ascontiguousarray(act[self.order]),
                                      float(theta), self.depth, self.start, self.end, self.box_lo,
                                      self.box_hi, self.epsmax, self.mass, self.com, self.quad,
