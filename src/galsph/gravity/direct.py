@@ -8,20 +8,21 @@ from .softening import pair_terms
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def pair_sum(x, m, eps, i, j0, j1):
-    """Softened pull on particle i of particles j0..j1-1 (i itself skipped), per unit G:
-    (a_x, a_y, a_z, phi), summed in index order."""
+def pair_sum(x, m, eps, xi, yi, zi, eps_i, skip, j0, j1):
+    """Softened pull at the point (xi, yi, zi) of softening eps_i of particles j0..j1-1
+    (particle `skip` left out: the point's own; -1 for none), per unit G: (a_x, a_y, a_z, phi),
+    summed in index order."""
     ax = 0.0
     ay = 0.0
     az = 0.0
     p = 0.0
     for j in range(j0, j1):
-        if j == i:
+        if j == skip:
             continue
-        dx = x[i, 0] - x[j, 0]
-        dy = x[i, 1] - x[j, 1]
-        dz = x[i, 2] - x[j, 2]
-        f, pp = pair_terms(dx * dx + dy * dy + dz * dz, eps[i], eps[j])
+        dx = xi - x[j, 0]
+        dy = yi - x[j, 1]
+        dz = zi - x[j, 2]
+        f, pp = pair_terms(dx * dx + dy * dy + dz * dz, eps_i, eps[j])
         ax -= m[j] * f * dx
         ay -= m[j] * f * dy
         az -= m[j] * f * dz
@@ -36,7 +37,7 @@ def _direct(x, m, eps, active, g):
     phi = np.zeros(n)
     for i in prange(n):
         if active[i]:
-            ax, ay, az, p = pair_sum(x, m, eps, i, 0, n)
+            ax, ay, az, p = pair_sum(x, m, eps, x[i, 0], x[i, 1], x[i, 2], eps[i], i, 0, n)
             acc[i, 0] = g * ax
             acc[i, 1] = g * ay
             acc[i, 2] = g * az

@@ -103,12 +103,71 @@ def _add_point_quadrupole(q, m, dx, dy, dz):
     q[5] += m * 3.0 * dy * dz
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def _walk_point(xi, yi, zi, eps_i, skip, stack, x, m, eps, inv_theta, depth, start, end, box_lo,
+                box_hi, epsmax, mass, com, quad, size, offset):
+    """Pull per unit G at the point (xi, yi, zi) of softening eps_i, particle `skip` left out
+    (-1: none): (a_x, a_y, a_z, phi, interactions: nodes plus pairs summed)."""
+    first_leaf = (1 << depth) - 1
+    ax = 0.0
+    ay = 0.0
+    az = 0.0
+    p = 0.0
+    count = 0
+    top = 0
+    stack[0] = 0
+    while top >= 0:
+        k = stack[top]
+        top -= 1
+        if mass[k] == 0.0:
+            continue
+        dx = xi - com[k, 0]
+        dy = yi - com[k, 1]
+        dz = zi - com[k, 2]
+        d2 = dx * dx + dy * dy + dz * dz
+        gx = max(max(box_lo[k, 0] - xi, xi - box_hi[k, 0]), 0.0)
+        gy = max(max(box_lo[k, 1] - yi, yi - box_hi[k, 1]), 0.0)
+        gz = max(max(box_lo[k, 2] - zi, zi - box_hi[k, 2]), 0.0)
+        gap2 = gx * gx + gy * gy + gz * gz
+        reach = 2.0 * max(eps_i, epsmax[k])
+        crit = size[k] * inv_theta + offset[k]
+        if gap2 > reach * reach and d2 > crit * crit:
+            inv_d2 = 1.0 / d2
+            inv_d = inv_d2 ** 0.5
+            inv3 = inv_d * inv_d2
+            inv5 = inv3 * inv_d2
+            q = quad[k]
+            qx = q[0] * dx + q[3] * dy + q[4] * dz
+            qy = q[3] * dx + q[1] * dy + q[5] * dz
+            qz = q[4] * dx + q[5] * dy + q[2] * dz
+            dqd = dx * qx + dy * qy + dz * qz
+            mono = mass[k] * inv3
+            quad_r = 2.5 * dqd * inv5 * inv_d2
+            ax += -mono * dx + qx * inv5 - quad_r * dx
+            ay += -mono * dy + qy * inv5 - quad_r * dy
+            az += -mono * dz + qz * inv5 - quad_r * dz
+            p -= mass[k] * inv_d + 0.5 * dqd * inv5
+            count += 1
+        elif k >= first_leaf:
+            lx, ly, lz, lp = pair_sum(x, m, eps, xi, yi, zi, eps_i, skip, start[k], end[k])
+            ax += lx
+            ay += ly
+            az += lz
+            p += lp
+            count += end[k] - start[k]
+        else:
+            top += 1
+            stack[top] = 2 * k + 2
+            top += 1
+            stack[top] = 2 * k + 1
+    return ax, ay, az, p, count
+
+
 @njit(cache=True, error_model="numpy", parallel=True)
 def _walk(x, m, eps, active, theta, depth, start, end, box_lo, box_hi, epsmax, mass, com, quad,
           size, offset, g):
     """Acceleration, potential and interaction count (nodes + pairs) of every active particle."""
     n = x.shape[0]
-    first_leaf = (1 << depth) - 1
     acc = np.zeros((n, 3))
     phi = np.zeros(n)
     work = np.zeros(n, dtype=np.int64)
@@ -119,60 +178,9 @@ def _walk(x, m, eps, active, theta, depth, start, end, box_lo, box_hi, epsmax, m
         for i in range(b * WALK_BLOCK, min(n, (b + 1) * WALK_BLOCK)):
             if not active[i]:
                 continue
-            xi = x[i, 0]
-            yi = x[i, 1]
-            zi = x[i, 2]
-            ax = 0.0
-            ay = 0.0
-            az = 0.0
-            p = 0.0
-            count = 0
-            top = 0
-            stack[0] = 0
-            while top >= 0:
-                k = stack[top]
-                top -= 1
-                if mass[k] == 0.0:
-                    continue
-                dx = xi - com[k, 0]
-                dy = yi - com[k, 1]
-                dz = zi - com[k, 2]
-                d2 = dx * dx + dy * dy + dz * dz
-                gx = max(max(box_lo[k, 0] - xi, xi - box_hi[k, 0]), 0.0)
-                gy = max(max(box_lo[k, 1] - yi, yi - box_hi[k, 1]), 0.0)
-                gz = max(max(box_lo[k, 2] - zi, zi - box_hi[k, 2]), 0.0)
-                gap2 = gx * gx + gy * gy + gz * gz
-                reach = 2.0 * max(eps[i], epsmax[k])
-                crit = size[k] * inv_theta + offset[k]
-                if gap2 > reach * reach and d2 > crit * crit:
-                    inv_d2 = 1.0 / d2
-                    inv_d = inv_d2 ** 0.5
-                    inv3 = inv_d * inv_d2
-                    inv5 = inv3 * inv_d2
-                    q = quad[k]
-                    qx = q[0] * dx + q[3] * dy + q[4] * dz
-                    qy = q[3] * dx + q[1] * dy + q[5] * dz
-                    qz = q[4] * dx + q[5] * dy + q[2] * dz
-                    dqd = dx * qx + dy * qy + dz * qz
-                    mono = mass[k] * inv3
-                    quad_r = 2.5 * dqd * inv5 * inv_d2
-                    ax += -mono * dx + qx * inv5 - quad_r * dx
-                    ay += -mono * dy + qy * inv5 - quad_r * dy
-                    az += -mono * dz + qz * inv5 - quad_r * dz
-                    p -= mass[k] * inv_d + 0.5 * dqd * inv5
-                    count += 1
-                elif k >= first_leaf:
-                    lx, ly, lz, lp = pair_sum(x, m, eps, i, start[k], end[k])
-                    ax += lx
-                    ay += ly
-                    az += lz
-                    p += lp
-                    count += end[k] - start[k]
-                else:
-                    top += 1
-                    stack[top] = 2 * k + 2
-                    top += 1
-                    stack[top] = 2 * k + 1
+            ax, ay, az, p, count = _walk_point(x[i, 0], x[i, 1], x[i, 2], eps[i], i, stack, x,
+                                               m, eps, inv_theta, depth, start, end, box_lo,
+                                               box_hi, epsmax, mass, com, quad, size, offset)
             acc[i, 0] = g * ax
             acc[i, 1] = g * ay
             acc[i, 2] = g * az
@@ -181,12 +189,32 @@ def _walk(x, m, eps, active, theta, depth, start, end, box_lo, box_hi, epsmax, m
     return acc, phi, work
 
 
+@njit(cache=True, error_model="numpy")
+def _walk_points(points, eps_points, x, m, eps, theta, depth, start, end, box_lo, box_hi,
+                 epsmax, mass, com, quad, size, offset, g):
+    """Acceleration and potential of the tree's particles at points outside it (sinks): serial,
+    as there are few."""
+    acc = np.zeros((points.shape[0], 3))
+    phi = np.zeros(points.shape[0])
+    stack = np.empty(2 * depth + 4, dtype=np.int64)
+    for s in range(points.shape[0]):
+        ax, ay, az, p, _ = _walk_point(points[s, 0], points[s, 1], points[s, 2], eps_points[s],
+                                       -1, stack, x, m, eps, 1.0 / theta, depth, start, end,
+                                       box_lo, box_hi, epsmax, mass, com, quad, size, offset)
+        acc[s, 0] = g * ax
+        acc[s, 1] = g * ay
+        acc[s, 2] = g * az
+        phi[s] = g * p
+    return acc, phi
+
+
 class GravityTree:
     """The gravity tree of one particle set; `gravity(theta)` evaluates it.
 
     pos (N, 3) in kpc, mass (N,) in Msun, soft (N,) or a scalar in kpc (the softening length of
     `softening`: Newtonian beyond 2 soft).  Build it once per step; `gravity` may then be asked
-    for any subset of active particles.
+    for any subset of active particles.  `on_kdtree` builds the moments on a kd-tree the
+    particles are already sorted into (the engine's), without sorting them again.
     """
 
     def __init__(self, pos, mass, soft, leaf_size=16):
@@ -194,26 +222,42 @@ class GravityTree:
         n = x.shape[0]
         if n == 0:
             raise InputError("no particles")
-        self.n = n
-        self.depth = tree_depth(max(n, 1), leaf_size)
-        self.start, self.end = node_ranges(n, self.depth)
-        self.order = build_order(x, self.depth, self.start, self.end)
-        self.x = np.ascontiguousarray(x[self.order])
-        self.m = np.ascontiguousarray(m[self.order])
-        self.eps = np.ascontiguousarray(eps[self.order])
-        nnodes = self.start.shape[0]
-        self.box_lo = np.empty((nnodes, 3))
-        self.box_hi = np.empty((nnodes, 3))
+        depth = tree_depth(max(n, 1), leaf_size)
+        start, end = node_ranges(n, depth)
+        order = build_order(x, depth, start, end)
+        nnodes = start.shape[0]
+        box_lo = np.empty((nnodes, 3))
+        box_hi = np.empty((nnodes, 3))
+        self._setup(np.ascontiguousarray(x[order]), np.ascontiguousarray(m[order]),
+                    np.ascontiguousarray(eps[order]), depth, start, end, box_lo, box_hi, True)
+        self.order = order
+
+    @classmethod
+    def on_kdtree(cls, x, mass, soft, depth, start, end, box_lo, box_hi):
+        """The gravity tree of particles already sorted into a kd-tree (`galsph.sph.neighbours`:
+        `depth`, node ranges `start`/`end`, boxes `box_lo`/`box_hi` current for `x`, read and
+        not changed); results come back in the particles' own order."""
+        self = cls.__new__(cls)
+        self._setup(x, mass, soft, depth, start, end, box_lo, box_hi, False)
+        self.order = None
+        return self
+
+    def _setup(self, x, m, eps, depth, start, end, box_lo, box_hi, boxes):
+        """Node boxes (if `boxes`), largest softening and multipole moments."""
+        self.n = x.shape[0]
+        self.x, self.m, self.eps = x, m, eps
+        self.depth, self.start, self.end = depth, start, end
+        self.box_lo, self.box_hi = box_lo, box_hi
+        nnodes = start.shape[0]
         self.epsmax = np.zeros(nnodes)
-        refit(self.x, self.eps, self.depth, self.start, self.end, self.box_lo, self.box_hi,
-              self.epsmax, True)
+        refit(x, eps, depth, start, end, box_lo, box_hi, self.epsmax, boxes)
         self.mass = np.empty(nnodes)
         self.com = np.empty((nnodes, 3))
         self.quad = np.empty((nnodes, 6))
         self.size = np.empty(nnodes)
         self.offset = np.empty(nnodes)
-        _moments(self.x, self.m, self.depth, self.start, self.end, self.box_lo, self.box_hi,
-                 self.mass, self.com, self.quad, self.size, self.offset)
+        _moments(x, m, depth, start, end, box_lo, box_hi, self.mass, self.com, self.quad,
+                 self.size, self.offset)
 
     def gravity(self, theta=0.5, active=None, g=units.G):
         """(acceleration (N, 3) in (km/s)^2/kpc, potential (N,) in (km/s)^2, interactions (N,):
@@ -222,17 +266,28 @@ class GravityTree:
         if not 0.0 < theta <= 1.5:
             raise InputError(f"theta must lie in (0, 1.5], not {theta}")
         act = checked_active(active, self.n)
-        acc_s, phi_s, work_s = _walk(self.x, self.m, self.eps, np.ascontiguousarray(act[self.order]),
-                                     float(theta), self.depth, self.start, self.end, self.box_lo,
-                                     self.box_hi, self.epsmax, self.mass, self.com, self.quad,
-                                     self.size, self.offset, float(g))
-        acc = np.empty_like(acc_s)
-        acc[self.order] = acc_s
-        phi = np.empty_like(phi_s)
-        phi[self.order] = phi_s
-        work = np.empty_like(work_s)
-        work[self.order] = work_s
-        return acc, phi, work
+        if self.order is not None:
+            act = np.ascontiguousarray(act[self.order])
+        acc, phi, work = _walk(self.x, self.m, self.eps, act, float(theta), self.depth,
+                               self.start, self.end, self.box_lo, self.box_hi, self.epsmax,
+                               self.mass, self.com, self.quad, self.size, self.offset, float(g))
+        if self.order is None:
+            return acc, phi, work
+        out = tuple(np.empty_like(a) for a in (acc, phi, work))
+        for sorted_, unsorted in zip((acc, phi, work), out):
+            unsorted[self.order] = sorted_
+        return out
+
+    def at_points(self, points, soft, theta=0.5, g=units.G):
+        """Acceleration ((S, 3)) and potential ((S,)) the tree's particles exert at points that
+        are not among them (`points` (S, 3), each softened by `soft` (S,), pairs by the mean
+        kernel as between particles)."""
+        pts = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 3)
+        eps = np.ascontiguousarray(np.broadcast_to(np.asarray(soft, dtype=np.float64),
+                                                   (pts.shape[0],)))
+        return _walk_points(pts, eps, self.x, self.m, self.eps, float(theta), self.depth,
+                            self.start, self.end, self.box_lo, self.box_hi, self.epsmax,
+                            self.mass, self.com, self.quad, self.size, self.offset, float(g))
 
 
 def tree_gravity(pos, mass, soft, theta=0.5, active=None, leaf_size=16):
