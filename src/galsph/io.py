@@ -469,7 +469,8 @@ def snapshot_dataset(sim, units, attrs, extra=None):
     """A Simulation's particles as an xarray Dataset on dimension `particle`, in id order.
 
     `units` maps length, velocity, mass, density, energy (specific) and time to udunits strings;
-    `extra` adds variables: name -> (per-particle array in id order, units, long_name).
+    `extra` adds variables: name -> (per-particle array in id order, units, long_name).  A run
+    with sinks adds them as sink_* variables on dimension `sink` (`galsph.sph.sinks`).
     """
     order = sim.sorted_by_id()
     ids = sim.id[order]
@@ -493,6 +494,24 @@ def snapshot_dataset(sim, units, attrs, extra=None):
         data_vars[name] = ("particle", np.asarray(arr), {"units": u, "long_name": ln})
     ds = xr.Dataset(data_vars, coords={"particle": ("particle", ids,
                                                     {"long_name": "particle id", "units": "1"})})
+    sinks = getattr(sim, "sinks", None)
+    if sinks is not None:  # the sink particles, on their own dimension (empty before the first)
+        sink_spec = {
+            "sink_x": (sinks.x[:, 0], units["length"], "sink x position"),
+            "sink_y": (sinks.x[:, 1], units["length"], "sink y position"),
+            "sink_z": (sinks.x[:, 2], units["length"], "sink z position"),
+            "sink_vx": (sinks.v[:, 0], units["velocity"], "sink x velocity"),
+            "sink_vy": (sinks.v[:, 1], units["velocity"], "sink y velocity"),
+            "sink_vz": (sinks.v[:, 2], units["velocity"], "sink z velocity"),
+            "sink_mass": (sinks.mass, units["mass"], "sink mass (the gas it took)"),
+            "sink_spin_z": (sinks.spin[:, 2], f"{units['mass']} {units['length']} "
+                            f"{units['velocity']}", "sink spin angular momentum, z"),
+            "sink_t_form": (sinks.t_form, units["time"], "time the sink formed"),
+            "sink_n_accreted": (sinks.n_accreted, "1", "gas particles the sink took"),
+        }
+        for name, (arr, u, ln) in sink_spec.items():
+            ds[name] = ("sink", np.asarray(arr), {"units": u, "long_name": ln})
+        ds = ds.assign_coords(sink=("sink", sinks.id, {"long_name": "sink id", "units": "1"}))
     ds.attrs.update({"time": sim.time, "time_units": units["time"]})
     ds.attrs.update(attrs)
     return ds

@@ -50,6 +50,7 @@ from .forces import force_pass
 from .kernel import kernel_norms
 from .neighbours import KDTree, active_bounds, leaf_slices
 from .parameters import SPHParameters
+from .sinks import Sinks, forms_sink, group_energies, sink_potential, sink_pull, within
 from .viscosity import alpha_rate
 
 log = logging.getLogger(__name__)
@@ -399,6 +400,8 @@ class Simulation:
         self.n_recollections = 0
         self.n_woken = 0
         self.timers = fresh_timers(p)
+        self.sinks = (Sinks(p.sink_density, p.sink_radius, p.sink_eps())
+                      if p.sink_density is not None else None)
 
         zeros3 = lambda: np.zeros((n, 3))  # noqa: E731
         self.id, self.mass, self.fixed, self.cs = ids, mass, fixed, cs
@@ -499,6 +502,9 @@ class Simulation:
         drift = predict(tick, self.tick_dt, p.ndim, self.xb, self.kx, self.vb, self.kv, self.ub,
                         self.ku, self.alb, self.kal, self.hb, self.divv, self.th, self.tb, self.x,
                         self.v, self.u, self.alpha, self.h, kind, lo, hi)
+        sinks = self.sinks
+        if sinks is not None:
+            sinks.predict(tick, self.tick_dt)
         t_pred = time.perf_counter()
 
         tree = self.tree
@@ -558,10 +564,16 @@ class Simulation:
                    p.beta_fixed, self.bin, signs, offsets, p.xsph_epsilon, self.acc, self.dudt,
                    self.xsph, self.mu_max, self.neighbour_bin)
         t_hydro = time.perf_counter()
-        if p.gravitational_constant is not None and idx.size:
-            g_acc, _, _ = self._gravity_tree().gravity(p.gravity_theta, active,
-                                                       p.gravitational_constant)
-            self.acc[idx] += g_acc[idx]
+        has_sinks = sinks is not None and sinks.n > 0
+        if p.gravitational_constant is not None and (idx.size or has_sinks):
+            gtree = self._gravity_tree()
+            if idx.size:
+                g_acc, _, _ = gtree.gravity(p.gravity_theta, active, p.gravitational_constant)
+                self.acc[idx] += g_acc[idx]
+            if has_sinks:
+                sink_pull(idx, self.x, gtree.eps, sinks.x, sinks.mass, sinks.eps(),
+                          p.gravitational_constant, self.acc)
+                self._move_sinks(tick, gtree)
         t_grav = time.perf_counter()
         acc_step = self.acc  # what the force criterion of the bins sees (rows idx are read)
         if self.external is not None and idx.size:
@@ -590,6 +602,8 @@ class Simulation:
         if bad >= 0:
             self._fail(tick, bad, BAD_VALUE[code])
         self._advance(tick, idx, active, c, acc_step, leaves, offs, slices)
+        if sinks is not None and idx.size:
+            self._accrete_and_form(tick, idx)
         self.tick = tick
         self.n_evaluations += 1
         self.particle_updates += idx.size
@@ -603,11 +617,77 @@ class Simulation:
         return idx.size
 
     def _gravity_tree(self):
-        """The self-gravity tree of the current positions, softened by h or the fixed
-        `gravity_softening`."""
+        """The self-gravity tree of the current positions on the engine's kd-tree (its boxes
+        must fit `x`), softened by h or the fixed `gravity_softening`."""
         p = self.params
-        soft = self.h if p.gravity_softening is None else p.gravity_softening
-        return gravity_tree.GravityTree(self.x, self.mass, soft)
+        soft = self.h if p.gravity_softening is None else np.full(self.n, p.gravity_softening)
+        t = self.tree
+        return gravity_tree.GravityTree.on_kdtree(self.x, self.mass, soft, t.depth, t.start,
+                                                  t.end, t.box_lo, t.box_hi)
+
+    def _move_sinks(self, tick, gtree):
+        """The sinks' accelerations at `tick` (the gas by the tree `gtree`, one another, the
+        external field) and their velocity Verlet kick (`Sinks.kick`)."""
+        p = self.params
+        s = self.sinks
+        acc, _ = gtree.at_points(s.x, s.eps(), p.gravity_theta, p.gravitational_constant)
+        sink_pull(np.arange(s.n), s.x, s.eps(), s.x, s.mass, s.eps(), p.gravitational_constant,
+                  acc)
+        rate = np.zeros((s.n, 4))
+        if self.external is not None:
+            ax, ay, az = self.external.acceleration(s.x[:, 0], s.x[:, 1], s.x[:, 2],
+                                                    self.time_of(tick))
+            rate = np.column_stack((ax, ay, az, s.x[:, 0] * ay - s.x[:, 1] * ax))
+            acc += rate[:, :3]
+        s.kick(tick, self.tick_dt, acc, rate, self.ticks_per_dtmax, p.force_factor, p.max_bin)
+
+    def _accrete_and_form(self, tick, idx):
+        """Accretion onto the sinks, then new sinks, among the gas particles `idx` whose step
+        ends at `tick` (`sinks`, BBP95); the gas taken leaves the particle arrays."""
+        p = self.params
+        s = self.sinks
+        g = p.gravitational_constant
+        taken = np.zeros(self.n, dtype=np.bool_)
+        gas, to = s.accretion_targets(idx, self.x, self.v, g)
+        for k in np.unique(to):
+            members = gas[to == k]
+            s.accrete(k, members, self.x, self.v, self.mass, self.acc, self.ext_rate)
+            taken[members] = True
+        dense = idx[(self.rho[idx] > s.density) & (self.divv[idx] < 0.0) & ~taken[idx]]
+        if dense.size:
+            soft = self.h if p.gravity_softening is None else np.full(self.n, p.gravity_softening)
+            u_th = self.u if p.eos == "adiabatic" else 1.5 * self.cs ** 2
+            for i in dense[np.argsort(-self.rho[dense], kind="stable")]:
+                if taken[i] or (s.n and np.min(np.sum((s.x - self.x[i]) ** 2, axis=1))
+                                < s.radius ** 2):
+                    continue
+                members = within(self.x, self.x[i], s.radius)
+                members = members[~taken[members]]
+                if forms_sink(*group_energies(members, self.x, self.v, self.mass, soft, u_th,
+                                              g)):
+                    s.form(s.n_formed, self.time_of(tick), members, self.x, self.v, self.mass,
+                           self.acc, self.ext_rate)
+                    taken[members] = True
+                    log.info("t = %.6g: sink %d formed from %d gas particles", self.time_of(tick),
+                             s.n_formed - 1, members.size)
+        if taken.any():
+            s.rebase(tick)  # the sinks' state now (already kicked to `tick`, if any were)
+            s.schedule(tick, self.tick_dt, self.ticks_per_dtmax, p.force_factor, p.max_bin)
+            s.gas_impulse += (self.mass[taken, None] * self.ext_impulse[taken]).sum(axis=0)
+            self._remove(~taken)
+
+    def _remove(self, keep):
+        """Drop the gas particles not in `keep` (taken by sinks) and sort the rest anew."""
+        for name in PER_PARTICLE:
+            setattr(self, name, np.ascontiguousarray(getattr(self, name)[keep]))
+        self.n = int(keep.sum())
+        if self.n < 2:
+            raise SimulationError(f"t = {self.time:.6g}: the sinks took all but {self.n} gas "
+                                  f"particles")
+        self.tree = KDTree(self.n, self.params.leaf_size)
+        self._rebuild()
+        self.tree.refit(self.x, self.h)
+        self.tree.mark_built()
 
     def _account_external(self, tick, idx, xa, ax, ay, az):
         """Add to `ext_impulse` what the external field gave, per unit mass, to the particles
@@ -684,6 +764,8 @@ class Simulation:
             return
         while True:
             tick = int(self.next_eval.min())
+            if self.sinks is not None:
+                tick = min(tick, int(self.sinks.next_due))
             if tick > target:
                 raise AssertionError("a timestep crossed an output time")
             self.evaluate(tick)
@@ -699,26 +781,46 @@ class Simulation:
         """Permutation that puts the particle arrays in id order."""
         return np.argsort(self.id, kind="stable")
 
+    def total_mass(self):
+        """Gas plus sinks, summed exactly (math.fsum)."""
+        sink = self.sinks.mass if self.sinks is not None else []
+        return math.fsum(np.concatenate([self.mass, sink]))
+
     def total_momentum(self):
-        return (self.mass[:, None] * self.v).sum(axis=0)
+        """Of the gas and the sinks."""
+        p = (self.mass[:, None] * self.v).sum(axis=0)
+        return p + self.sinks.momentum() if self.sinks is not None else p
 
     def external_impulse(self):
-        """Momentum (3) and L_z given to the gas by the external field over the completed
-        steps (all of them at a sync point): what the totals may change by physically."""
-        return (self.mass[:, None] * self.ext_impulse).sum(axis=0)
+        """Momentum (3) and L_z given to the gas (and sinks) by the external field over the
+        completed steps (all of them at a sync point): what the totals may change by
+        physically."""
+        impulse = (self.mass[:, None] * self.ext_impulse).sum(axis=0)
+        if self.sinks is not None:
+            impulse = impulse + self.sinks.ext_impulse + self.sinks.gas_impulse
+        return impulse
 
     def total_energy(self):
         """Kinetic + thermal (+ external potential if it has `phi`, + the self-gravity's,
-        1/2 sum m phi by the run's tree) energy."""
+        1/2 sum m phi by the run's tree) energy, the sinks' kinetic and potential energy
+        included."""
         e = 0.5 * np.sum(self.mass * np.sum(self.v ** 2, axis=1)) + np.sum(self.mass * self.u)
         p = self.params
+        s = self.sinks
         if p.gravitational_constant is not None:
-            _, phi, _ = self._gravity_tree().gravity(p.gravity_theta,
-                                                     g=p.gravitational_constant)
+            self.tree.refit(self.x, self.h)  # boxes of the current positions
+            gtree = self._gravity_tree()
+            _, phi, _ = gtree.gravity(p.gravity_theta, g=p.gravitational_constant)
             e += 0.5 * np.sum(self.mass * phi)
+            if s is not None and s.n:
+                e += s.kinetic_energy() + sum(sink_potential(
+                    self.x, gtree.eps, self.mass, s.x, s.mass, s.eps(), p.gravitational_constant))
         if self.external is not None and hasattr(self.external, "phi"):
             e += np.sum(self.mass * self.external.phi(self.x[:, 0], self.x[:, 1], self.x[:, 2],
                                                       self.time))
+            if s is not None and s.n:
+                e += np.sum(s.mass * self.external.phi(s.x[:, 0], s.x[:, 1], s.x[:, 2],
+                                                       self.time))
         return e
 
     def neighbour_stats(self):
@@ -739,6 +841,10 @@ class Simulation:
                  "particle_updates": self.particle_updates, "n_rebuilds": self.n_rebuilds,
                  "n_recollections": self.n_recollections, "n_woken": self.n_woken,
                  "h_floor": self.h_floor}
+        if self.sinks is not None:
+            sink_arrays, sink_attrs = self.sinks.state()
+            arrays.update(sink_arrays)
+            attrs.update(sink_attrs)
         return arrays, attrs
 
     def save_checkpoint(self, path, extra_attrs=None):
@@ -791,6 +897,8 @@ class Simulation:
             arrays.setdefault(name, np.zeros(sim.n))
         for name in PER_PARTICLE:
             setattr(sim, name, np.ascontiguousarray(arrays[name]))
+        sim.sinks = (Sinks.from_state(params, arrays, attrs) if params.sink_density is not None
+                     else None)
         sim.tree = KDTree(sim.n, params.leaf_size)
         sim.tree.diagonals_at_build = np.asarray(arrays["tree_diagonals_at_build"])
         return sim

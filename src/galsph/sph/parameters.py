@@ -77,6 +77,12 @@ class SPHParameters:
       gravity_softening  one fixed softening length for every particle instead of its h (None,
                       the default: h, Price & Monaghan 2007, without their grad-h terms, as the
                       engine's SPH forces have none)
+      sink_density    gas denser than this (run's units) may form sink particles (`sinks`,
+                      Bate, Bonnell & Price 1995; None, the default: no sinks); needs
+                      self-gravity and the leapfrog integrator
+      sink_radius     the sinks' accretion radius r_acc (run's length unit)
+      sink_softening  the sinks' gravitational softening length (None: r_acc/2, Newtonian
+                      beyond r_acc)
     """
 
     ndim: int = 3
@@ -111,6 +117,9 @@ class SPHParameters:
     gravitational_constant: float | None = None
     gravity_theta: float = 0.5
     gravity_softening: float | None = None
+    sink_density: float | None = None
+    sink_radius: float | None = None
+    sink_softening: float | None = None
 
     def __post_init__(self):
         def bad(name, why):
@@ -160,6 +169,19 @@ class SPHParameters:
             bad("gravity_theta", "must lie in (0, 1.5]")
         if self.gravity_softening is not None and not self.gravity_softening > 0.0:
             bad("gravity_softening", "must be > 0 (None: each particle's h)")
+        if self.sink_density is not None:
+            if not self.sink_density > 0.0:
+                bad("sink_density", "must be > 0 (None: no sinks)")
+            if self.gravitational_constant is None:
+                bad("sink_density", "sink particles need self-gravity "
+                    "(gravitational_constant)")
+            if self.integrator != "leapfrog":
+                bad("sink_density", "sink particles need the leapfrog integrator")
+            if self.sink_radius is None or not self.sink_radius > 0.0:
+                bad("sink_radius", "must be > 0 when sinks are on")
+        for name in ("sink_radius", "sink_softening"):
+            if getattr(self, name) is not None and not getattr(self, name) > 0.0:
+                bad(name, "must be > 0")
         if not (isinstance(self.min_neighbours, (int, np.integer)) and self.min_neighbours >= 0):
             bad("min_neighbours", "must be an integer >= 0")
 
@@ -186,6 +208,10 @@ class SPHParameters:
     def beta_fixed(self):
         """beta as a number, or -1 meaning 'twice the pair's alpha'."""
         return -1.0 if self.beta is None else float(self.beta)
+
+    def sink_eps(self):
+        """The sinks' softening length: `sink_softening`, or half the accretion radius."""
+        return self.sink_softening if self.sink_softening is not None else 0.5 * self.sink_radius
 
     def as_dict(self):
         return asdict(self)
