@@ -103,7 +103,7 @@ def _add_point_quadrupole(q, m, dx, dy, dz):
     q[5] += m * 3.0 * dy * dz
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def _walk_point(xi, yi, zi, eps_i, skip, stack, x, m, eps, inv_theta, depth, start, end, box_lo,
                 box_hi, epsmax, mass, com, quad, size, offset):
     """Pull per unit G at the point (xi, yi, zi) of softening eps_i, particle `skip` left out
@@ -213,8 +213,7 @@ class GravityTree:
 
     pos (N, 3) in kpc, mass (N,) in Msun, soft (N,) or a scalar in kpc (the softening length of
     `softening`: Newtonian beyond 2 soft).  Build it once per step; `gravity` may then be asked
-    for any subset of active particles.  `on_kdtree` builds the moments on a kd-tree the
-    particles are already sorted into (the engine's), without sorting them again.
+    for any subset of active particles; `at_points` gives its pull at other points.
     """
 
     def __init__(self, pos, mass, soft, leaf_size=16):
@@ -222,42 +221,26 @@ class GravityTree:
         n = x.shape[0]
         if n == 0:
             raise InputError("no particles")
-        depth = tree_depth(max(n, 1), leaf_size)
-        start, end = node_ranges(n, depth)
-        order = build_order(x, depth, start, end)
-        nnodes = start.shape[0]
-        box_lo = np.empty((nnodes, 3))
-        box_hi = np.empty((nnodes, 3))
-        self._setup(np.ascontiguousarray(x[order]), np.ascontiguousarray(m[order]),
-                    np.ascontiguousarray(eps[order]), depth, start, end, box_lo, box_hi, True)
-        self.order = order
-
-    @classmethod
-    def on_kdtree(cls, x, mass, soft, depth, start, end, box_lo, box_hi):
-        """The gravity tree of particles already sorted into a kd-tree (`galsph.sph.neighbours`:
-        `depth`, node ranges `start`/`end`, boxes `box_lo`/`box_hi` current for `x`, read and
-        not changed); results come back in the particles' own order."""
-        self = cls.__new__(cls)
-        self._setup(x, mass, soft, depth, start, end, box_lo, box_hi, False)
-        self.order = None
-        return self
-
-    def _setup(self, x, m, eps, depth, start, end, box_lo, box_hi, boxes):
-        """Node boxes (if `boxes`), largest softening and multipole moments."""
-        self.n = x.shape[0]
-        self.x, self.m, self.eps = x, m, eps
-        self.depth, self.start, self.end = depth, start, end
-        self.box_lo, self.box_hi = box_lo, box_hi
-        nnodes = start.shape[0]
+        self.n = n
+        self.depth = tree_depth(max(n, 1), leaf_size)
+        self.start, self.end = node_ranges(n, self.depth)
+        self.order = build_order(x, self.depth, self.start, self.end)
+        self.x = np.ascontiguousarray(x[self.order])
+        self.m = np.ascontiguousarray(m[self.order])
+        self.eps = np.ascontiguousarray(eps[self.order])
+        nnodes = self.start.shape[0]
+        self.box_lo = np.empty((nnodes, 3))
+        self.box_hi = np.empty((nnodes, 3))
         self.epsmax = np.zeros(nnodes)
-        refit(x, eps, depth, start, end, box_lo, box_hi, self.epsmax, boxes)
+        refit(self.x, self.eps, self.depth, self.start, self.end, self.box_lo, self.box_hi,
+              self.epsmax, True)
         self.mass = np.empty(nnodes)
         self.com = np.empty((nnodes, 3))
         self.quad = np.empty((nnodes, 6))
         self.size = np.empty(nnodes)
         self.offset = np.empty(nnodes)
-        _moments(x, m, depth, start, end, box_lo, box_hi, self.mass, self.com, self.quad,
-                 self.size, self.offset)
+        _moments(self.x, self.m, self.depth, self.start, self.end, self.box_lo, self.box_hi,
+                 self.mass, self.com, self.quad, self.size, self.offset)
 
     def gravity(self, theta=0.5, active=None, g=units.G):
         """(acceleration (N, 3) in (km/s)^2/kpc, potential (N,) in (km/s)^2, interactions (N,):
@@ -266,17 +249,17 @@ class GravityTree:
         if not 0.0 < theta <= 1.5:
             raise InputError(f"theta must lie in (0, 1.5], not {theta}")
         act = checked_active(active, self.n)
-        if self.order is not None:
-            act = np.ascontiguousarray(act[self.order])
-        acc, phi, work = _walk(self.x, self.m, self.eps, act, float(theta), self.depth,
-                               self.start, self.end, self.box_lo, self.box_hi, self.epsmax,
-                               self.mass, self.com, self.quad, self.size, self.offset, float(g))
-        if self.order is None:
-            return acc, phi, work
-        out = tuple(np.empty_like(a) for a in (acc, phi, work))
-        for sorted_, unsorted in zip((acc, phi, work), out):
-            unsorted[self.order] = sorted_
-        return out
+        acc_s, phi_s, work_s = _walk(self.x, self.m, self.eps, np.ascontiguousarray(act[self.order]),
+                                     float(theta), self.depth, self.start, self.end, self.box_lo,
+                                     self.box_hi, self.epsmax, self.mass, self.com, self.quad,
+                                     self.size, self.offset, float(g))
+        acc = np.empty_like(acc_s)
+        acc[self.order] = acc_s
+        phi = np.empty_like(phi_s)
+        phi[self.order] = phi_s
+        work = np.empty_like(work_s)
+        work[self.order] = work_s
+        return acc, phi, work
 
     def at_points(self, points, soft, theta=0.5, g=units.G):
         """Acceleration ((S, 3)) and potential ((S,)) the tree's particles exert at points that

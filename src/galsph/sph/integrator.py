@@ -617,13 +617,12 @@ class Simulation:
         return idx.size
 
     def _gravity_tree(self):
-        """The self-gravity tree of the current positions on the engine's kd-tree (its boxes
-        must fit `x`), softened by h or the fixed `gravity_softening`."""
+        """The self-gravity tree of the current positions, softened by h or the fixed
+        `gravity_softening`: a tree of its own, with leaves of 16 (on the engine's kd-tree,
+        leaves of 32, a disk step took 5-20% longer: benchmarks/2026-12-24-sinks)."""
         p = self.params
-        soft = self.h if p.gravity_softening is None else np.full(self.n, p.gravity_softening)
-        t = self.tree
-        return gravity_tree.GravityTree.on_kdtree(self.x, self.mass, soft, t.depth, t.start,
-                                                  t.end, t.box_lo, t.box_hi)
+        soft = self.h if p.gravity_softening is None else p.gravity_softening
+        return gravity_tree.GravityTree(self.x, self.mass, soft)
 
     def _move_sinks(self, tick, gtree):
         """The sinks' accelerations at `tick` (the gas by the tree `gtree`, one another, the
@@ -808,7 +807,6 @@ class Simulation:
         p = self.params
         s = self.sinks
         if p.gravitational_constant is not None:
-            self.tree.refit(self.x, self.h)  # boxes of the current positions
             gtree = self._gravity_tree()
             _, phi, _ = gtree.gravity(p.gravity_theta, g=p.gravitational_constant)
             e += 0.5 * np.sum(self.mass * phi)
