@@ -18,11 +18,12 @@ include: "workflow/rules/chapter3.smk"
 include: "workflow/rules/h2.smk"
 include: "workflow/rules/figures_ch4.smk"
 include: "workflow/rules/clumps.smk"
+include: "workflow/rules/gravity.smk"
 
 
 ALL_TARGETS = list(dict.fromkeys(
     shocktube_targets() + ch2_targets() + settle_targets() + disk_targets() + zoom_targets()
-    + ch3_targets() + h2_targets() + ch4_targets() + clump_targets()))
+    + ch3_targets() + h2_targets() + ch4_targets() + clump_targets() + gravity_targets()))
 
 
 include: "workflow/rules/report.smk"

@@ -498,8 +498,10 @@ figures:
   - id: fig7_1
     thesis: "Fig 7.1"
     caption: "The column density plot ( $\\text{g cm}^{-2}$ ) shows a disk of $2 \\times 10^9 M_{\\odot}$ , with gas temperature $10^4 \\text{ K}$ , where self gravity is included."
-    status: not reproduced
-    reason: "future work: a self-gravitating disk; galsph's disk runs have no self-gravity"
+    status: reproduced
+    profile: thesis
+    output: results/figures/fig7_1.png
+    numbers: results/figures/fig7_1_numbers.csv
   - id: fig7_2
     thesis: "Fig 7.2"
     caption: "The spiral structure is displayed for a disk where a time-dependent spiral potential taken from an N-body calculation has been applied."
@@ -513,6 +515,10 @@ figures:
     numbers: results/figures/fig7_3_numbers.csv
 
 extras:
+  - id: gravity_collapse
+    profile: thesis
+    output: results/figures/gravity_collapse.png
+    description: "Section 7.2: the mass in sink particles against time for 10^4 K disks of 1, 2 and 5e9 Msun with self-gravity, and Toomre's Q(R) of each at the start"
   - id: ch2_speed_accuracy_mach2
     profile: thesis
     output: results/figures/ch2_speed_accuracy_mach2.png

@@ -65,6 +65,13 @@ disk:
   runs:
     - {name: smoke-T50, ics: smoke-T50, temperature: 50, t_end: 4, snapshot_every: 2}
     - {name: smoke-two-phase, ics: smoke-two-phase, two_phase: true, t_end: 2, snapshot_every: 2}
+    - {name: smoke-G5e9, ics: smoke-T50, temperature: 10000, t_end: 2, snapshot_every: 2,
+       integrator: leapfrog, self_gravity: true, disk_mass: 5.0e+9, sink_density_cm3: 30,
+       sink_radius_pc: 200}
+# Fig 7.1 and the collapse chart from the tiny self-gravitating run.
+gravity:
+  fig7_1: {run: smoke-G5e9, compare: smoke-T50, time: 2}
+  collapse: [smoke-G5e9]
 # A tiny zoom of the 50 K run (2 to 4 Myr, a 1 kpc section split 4 ways) and Fig 7.3 from it.
 zoom:
   threads: 1

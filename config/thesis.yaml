@@ -229,6 +229,25 @@ disk:
     # every 2 Myr also gives the particle tracks of Figs 4.11-4.13 and 4.22.
     - {name: conv-T50-n250000, ics: conv-T50-n250000, temperature: 50, t_end: 100, snapshot_every: 10}
     - {name: conv-T50-n1000000, ics: conv-T50-n1000000, temperature: 50, t_end: 120, snapshot_every: 2}
+    # Section 7.2: the 10^4 K disk with self-gravity at 1, 2 and 5e9 Msun (Fig 7.1 is the 2e9
+    # one; the thesis's 5e9 disk "collapses rapidly in the spiral arms"), with sink particles
+    # (which need the leapfrog integrator).  Sinks form at 1000 cm^-3 (31 Msun pc^-3), below
+    # the density where SPH stops resolving the Jeans mass at 5e3 Msun per particle (2 x 57
+    # particles per Jeans mass, Bate & Burkert 1997: ~180 Msun pc^-3 at 10^4 K), within 10 pc
+    # (~1.5 h there).
+    - {name: G1e9, ics: T10000, temperature: 10000, t_end: 100, snapshot_every: 10,
+       integrator: leapfrog, self_gravity: true, disk_mass: 1.0e+9, sink_density_cm3: 1000,
+       sink_radius_pc: 10}
+    - {name: G2e9, ics: T10000, temperature: 10000, t_end: 100, snapshot_every: 10,
+       integrator: leapfrog, self_gravity: true, disk_mass: 2.0e+9, sink_density_cm3: 1000,
+       sink_radius_pc: 10}
+    - {name: G5e9, ics: T10000, temperature: 10000, t_end: 100, snapshot_every: 10,
+       integrator: leapfrog, self_gravity: true, disk_mass: 5.0e+9, sink_density_cm3: 1000,
+       sink_radius_pc: 10}
+# Fig 7.1 and the collapse chart from the self-gravitating runs above.
+gravity:
+  fig7_1: {run: G2e9, compare: T10000, time: 100}
+  collapse: [G1e9, G2e9, G5e9]
 # Fig 7.3 as the thesis made it: the 300 x 300 pc section of the 50 K run (4e6 particles of
 # 125 Msun) re-run at 80 times the resolution (1.6 Msun per particle), from 80 to 100 Myr.
 # The clouds of the Fig 6.8 section below the thesis's particle mass: zoomed 8 ways (16 Msun)

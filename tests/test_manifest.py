@@ -78,7 +78,8 @@ def test_manifest_covers_each_chapter_in_order(manifest):
 
 
 def test_manifest_matches_the_workflow(manifest, planned):
-    reproduced = [e for e in manifest["figures"] if e["status"] == "reproduced"]
+    reproduced = [e for e in manifest["figures"] if e["status"] == "reproduced"
+                  and e.get("profile") != "thesis"]
     for e in reproduced:
         assert e["output"] in planned, f"{e['id']}: {e['output']} is not planned"
         if "numbers" in e:
@@ -94,10 +95,10 @@ def test_manifest_matches_the_workflow(manifest, planned):
     assert products <= listed, f"planned but not in the manifest: {sorted(products - listed)}"
 
 
-def test_thesis_profile_extras_are_built_there_only(manifest, planned, tmp_path):
-    """An extra marked `profile: thesis` is planned by config/thesis.yaml and not by the
-    default (so the mark cannot go stale either way)."""
-    marked = [e for e in manifest["extras"] if e.get("profile") is not None]
+def test_thesis_profile_products_are_built_there_only(manifest, planned, tmp_path):
+    """A figure or extra marked `profile: thesis` is planned by config/thesis.yaml and not by
+    the default (so the mark cannot go stale either way)."""
+    marked = [e for e in manifest["figures"] + manifest["extras"] if e.get("profile") is not None]
     assert marked and all(e["profile"] == "thesis" for e in marked)
     thesis = planned_products(tmp_path, "thesis.yaml")
     for e in marked:

@@ -43,7 +43,7 @@ def test_the_report_names_every_manifest_entry(smoke_workflow):
     missing += [e for e in extras if e not in built_extras]
     assert page.count("class='status missing'") == len(missing)
     not_reproduced = [e for e in figures if e.get("status") != "reproduced"]
-    assert page.count("class='status not-reproduced'") == len(not_reproduced) == 8
+    assert page.count("class='status not-reproduced'") == len(not_reproduced) == 7
     assert "<code>smoke</code>" in page
 
 

@@ -925,6 +925,15 @@ def _add_disk(subparsers):
                    "thesis Section 7.2) besides the galactic potential")
     p.add_argument("--gravity-theta", type=float, metavar="THETA",
                    help="opening angle of the gravity tree, 0 < THETA <= 1.5 (default 0.5)")
+    p.add_argument("--disk-mass", type=float, metavar="MSUN",
+                   help="rescale the particle masses to this total (Msun; the thesis's nominal "
+                   "disk is 5e8, Fig 7.1's 2e9): without self-gravity the same as rescaling "
+                   "after the run, with it a different disk")
+    p.add_argument("--sink-density", type=float, metavar="CM3",
+                   help="with --self-gravity: gas denser than this (H atoms per cm^3) may "
+                   "collapse into sink particles (Bate, Bonnell & Price 1995); default: no sinks")
+    p.add_argument("--sink-radius", type=float, metavar="PC",
+                   help="the sinks' accretion radius (pc), needed with --sink-density")
     _add_long_run_options(p)
     p.set_defaults(run=_run_disk, parser=p)
 
@@ -940,7 +949,13 @@ def _run_disk(args):
     _finite_number(p, "--t-end", args.t_end, 0.0)
     _finite_number(p, "--snapshot-every", args.snapshot_every, 0.0)
     _finite_number(p, "--checkpoint-every", args.checkpoint_every, 0.0)
-    _optional_numbers(p, args, {"alpha": (0.0, False), "courant": (0.0, True)})
+    _optional_numbers(p, args, {"alpha": (0.0, False), "courant": (0.0, True),
+                                "sink_density": (0.0, True), "sink_radius": (0.0, True),
+                                "disk_mass": (0.0, True)})
+    if args.sink_density is not None and not args.self_gravity:
+        p.error("--sink-density needs --self-gravity")
+    if (args.sink_density is None) != (args.sink_radius is None):
+        p.error("--sink-density and --sink-radius go together")
     if args.gravity_theta is not None:
         if not 0.0 < args.gravity_theta <= 1.5:
             p.error(f"--gravity-theta {args.gravity_theta:g}: must lie in (0, 1.5]")
@@ -976,6 +991,8 @@ def _run_disk(args):
                          signal_speed=args.signal_speed,
                          gravitational_constant=units.G if args.self_gravity else None,
                          gravity_theta=args.gravity_theta,
+                         disk_mass=args.disk_mass, sink_density_cm3=args.sink_density,
+                         sink_radius_pc=args.sink_radius,
                          checkpoint_every=args.checkpoint_every,
                          progress=sys.stderr.isatty() if args.progress is None else args.progress)
     except InputError as err:

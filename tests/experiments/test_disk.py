@@ -132,6 +132,44 @@ def test_self_gravity_is_recorded_and_pulls_the_gas(tmp_path):
 
 
 
+def test_a_heavy_disk_collapses_into_sinks(tmp_path):
+    """1e12 Msun in the ring (a free-fall time of ~2 Myr at its mean density) of 10 K gas with
+    self-gravity collapses; the sinks take the gas, the snapshots list them (dimension `sink`)
+    and the rest of the gas with its temperatures, and the run log's total mass (gas plus
+    sinks) stays the disk mass without a warning."""
+    paths = run_disk(tiny_ics(), tmp_path, t_end=6.0, snapshot_every=2.0, temperature=10.0,
+                     gravitational_constant=units.G, disk_mass=1e12, sink_density_cm3=1e4,
+                     sink_radius_pc=30.0)
+    first, last = read_dataset(paths[0]), read_dataset(paths[-1])
+    assert first.sizes["sink"] == 0 and first["mass"].sum() == pytest.approx(1e12, rel=1e-12)
+    assert last.sizes["sink"] >= 1
+    assert last["sink_mass"].attrs["units"] == "Msun"
+    assert last["sink_t_form"].attrs["units"] == "Myr"
+    assert 0.0 < float(last["sink_t_form"].min()) <= 6.0
+    assert int(last["sink_n_accreted"].sum()) + last.sizes["particle"] == 1500
+    assert float(last["mass"].sum() + last["sink_mass"].sum()) == pytest.approx(1e12, rel=1e-12)
+    assert last["temperature"].shape == last["x"].shape
+    config = yaml.safe_load(last.attrs["config"])
+    assert config["disk_mass_msun"] == 1e12 and config["sph"]["sink_radius"] == 0.03
+    log = np.genfromtxt(tmp_path / "run_log.csv", delimiter=",", names=True, dtype=None,
+                        encoding=None)
+    assert np.allclose(log["mass_total"], 1e12, rtol=1e-12)
+    assert not any("mass" in str(w) for w in log["warnings"])
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    ({"disk_mass": 0.0}, "disk_mass"),
+    ({"gravitational_constant": units.G, "sink_density_cm3": 1e-6, "sink_radius_pc": 30.0},
+     "not above the gas's mean density"),
+    ({"gravitational_constant": units.G, "sink_density_cm3": 10.0}, "accretion radius"),
+    ({"sink_density_cm3": 10.0, "sink_radius_pc": 30.0}, "need self-gravity")])
+def test_bad_gravity_input_writes_nothing(tmp_path, kwargs, match):
+    with pytest.raises(InputError, match=match):
+        run_disk(tiny_ics(200), tmp_path / "out", t_end=4.0, snapshot_every=2.0,
+                 temperature=50.0, **kwargs)
+    assert not (tmp_path / "out").exists()
+
+
 @pytest.mark.parametrize("option, other, temperature, n, offset_h, rho_rel, lz_rel", [
     # measured: 56% of the updates, median offset h/310, median density 9e-5 and L_z 1e-6 apart
     ("force_criterion", "total", 50.0, 1500, 0.05, 2e-3, 1e-4),

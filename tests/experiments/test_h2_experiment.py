@@ -164,3 +164,29 @@ def test_disk_mass_factor_needs_no_new_run(tmp_path):
         np.testing.assert_allclose(out[10.0][v].values, out[1.0][v].values, rtol=1e-9,
                                    atol=1e-12)
     np.testing.assert_allclose(out[10.0]["rho"].values, 10 * out[1.0]["rho"].values, rtol=1e-9)
+
+
+def test_disk_mass_factor_is_refused_on_a_self_gravitating_run(tmp_path):
+    """With self-gravity the gas moves as its mass makes it (Toomre's Q goes as 1/Sigma), so
+    the disk mass is no longer a free rescaling: a factor other than 1 is refused."""
+    from galsph import units
+    from galsph.experiments.disk import run_disk
+    from galsph.potentials import GalacticPotential
+
+    rng = np.random.default_rng(5)
+    n = 400
+    r = np.sqrt(rng.uniform(49, 64, n))
+    phi = rng.uniform(0, 2 * np.pi, n)
+    x, y = r * np.cos(phi), r * np.sin(phi)
+    ax, ay, _ = GalacticPotential(spiral=False).acceleration(x, y, np.zeros(n), 0.0)
+    vc = np.sqrt(r * np.hypot(ax, ay))
+    ics = xr.Dataset({"x": ("particle", x), "y": ("particle", y),
+                      "z": ("particle", rng.normal(scale=0.1, size=n)),
+                      "vx": ("particle", vc * np.sin(phi)), "vy": ("particle", -vc * np.cos(phi)),
+                      "vz": ("particle", np.zeros(n)), "mass": ("particle", np.full(n, 2.5e5))},
+                     coords={"particle": np.arange(n)}, attrs={"time": 0.0})
+    run_disk(ics, tmp_path / "run", t_end=2.0, snapshot_every=2.0, temperature=1e4,
+             gravitational_constant=units.G)
+    assert float(post_process(tmp_path / "run", 1.0, 1.0)["disk_mass_factor"]) == 1.0
+    with pytest.raises(InputError, match="self-gravity"):
+        post_process(tmp_path / "run", 10.0, 1.0)

@@ -221,8 +221,35 @@ def disk_options(run):
         options.append("--self-gravity")
         if "gravity_theta" in run:
             options.append(f"--gravity-theta {run['gravity_theta']}")
+    if "sink_density_cm3" in run:  # galsph disk refuses it without --self-gravity
+        options.append(f"--sink-density {run['sink_density_cm3']} "
+                       f"--sink-radius {run['sink_radius_pc']}")
+    if "disk_mass" in run:
+        options.append(f"--disk-mass {run['disk_mass']}")
     return " ".join(options)
 
+
+
+# --- self-gravitating disks (workflow/rules/gravity.smk) ----------------------------------------
+
+GRAVITY = config["gravity"]
+GRAVITY_FIG7_1 = GRAVITY.get("fig7_1") or {}
+_self_gravitating = ([GRAVITY_FIG7_1["run"]] if GRAVITY_FIG7_1 else []) + GRAVITY["collapse"]
+for _name in _self_gravitating + ([GRAVITY_FIG7_1["compare"]]
+                                  if GRAVITY_FIG7_1.get("compare") else []):
+    if _name not in DISK_RUNS:
+        raise ValueError(f"config gravity: {_name!r} is not in disk.runs")
+for _name in _self_gravitating:
+    if not DISK_RUNS[_name].get("self_gravity"):
+        raise ValueError(f"config gravity: disk run {_name!r} has no self_gravity")
+
+
+def gravity_targets():
+    """Fig 7.1 and the collapse chart, where configured."""
+    targets = ["results/figures/fig7_1.png"] if GRAVITY_FIG7_1 else []
+    if GRAVITY["collapse"]:
+        targets.append("results/figures/gravity_collapse.png")
+    return targets
 
 
 # --- zoom re-simulations (workflow/rules/zoom.smk) ----------------------------------------------

@@ -116,9 +116,40 @@ properties:
             integrator: {enum: [rk2, leapfrog]}
             self_gravity: {type: boolean, default: false, description: "the gas's own gravity (galsph disk --self-gravity; Section 7.2)"}
             gravity_theta: {type: number, exclusiveMinimum: 0, maximum: 1.5, description: "opening angle of the gravity tree (default 0.5)"}
+            sink_density_cm3: {type: number, exclusiveMinimum: 0, description: "with self_gravity: gas denser than this (H cm^-3) may form sink particles (galsph disk --sink-density)"}
+            sink_radius_pc: {type: number, exclusiveMinimum: 0, description: "the sinks' accretion radius (pc), with sink_density_cm3"}
+            disk_mass: {type: number, exclusiveMinimum: 0, description: "rescale the particle masses to this total (Msun; galsph disk --disk-mass)"}
+          dependentRequired:
+            sink_radius_pc: [sink_density_cm3]
+          dependentSchemas:
+            sink_density_cm3: {required: [sink_radius_pc], properties: {self_gravity: {const: true}}}
           oneOf:
             - {required: [temperature]}
             - {required: [two_phase], properties: {two_phase: {const: true}}}
+  gravity:
+    description: >
+      self-gravitating disks (thesis Section 7.2; workflow/rules/gravity.smk): Fig 7.1 and the
+      collapse of heavier disks into sink particles. The runs are disk.runs with self_gravity.
+    type: object
+    default: {}
+    additionalProperties: false
+    properties:
+      mem_mb: {type: integer, minimum: 1, default: 4000, description: memory per figure (MB)}
+      runtime: {type: integer, minimum: 1, default: 30, description: wall time per figure (minutes)}
+      fig7_1:
+        description: "Fig 7.1: the self-gravitating run, the run without self-gravity beside it, the time"
+        type: object
+        additionalProperties: false
+        required: [run, time]
+        properties:
+          run: {type: string, description: "a disk run with self_gravity (thesis: 2e9 Msun, 10^4 K)"}
+          compare: {type: string, description: "the same gas without self-gravity (Fig 4.4d's run)"}
+          time: {type: number, minimum: 0, description: "snapshot time (Myr; thesis 100)"}
+      collapse:
+        description: "disk runs with self_gravity and sinks for the sink-mass chart (thesis: 1, 2, 5e9 Msun)"
+        type: array
+        default: []
+        items: {type: string}
   zoom:
     description: >
       zoom re-simulations of a section of a disk run at K times its mass resolution (galsph

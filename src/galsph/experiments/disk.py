@@ -145,20 +145,29 @@ def setup_disk(ics, temperature=None, two_phase=False, snapshot_every=10.0, pote
         raise InputError(str(exc)) from None
 
 
+def sink_density(n_cm3):
+    """A number density of H atoms (cm^-3) as the engine's mass density (Msun kpc^-3)."""
+    return float(units.number_density_to_msun_pc3(n_cm3)) / units.MSUN_KPC3_IN_MSUN_PC3
+
+
 def angular_momentum_z(sim):
-    """Total L_z = sum m (x v_y - y v_x) in Msun kpc km/s (negative: clockwise rotation)."""
-    return float(np.sum(sim.mass * (sim.x[:, 0] * sim.v[:, 1] - sim.x[:, 1] * sim.v[:, 0])))
+    """Total L_z = sum m (x v_y - y v_x) in Msun kpc km/s (negative: clockwise rotation), of the
+    gas and the sinks (their orbits and spins)."""
+    lz = float(np.sum(sim.mass * (sim.x[:, 0] * sim.v[:, 1] - sim.x[:, 1] * sim.v[:, 0])))
+    return lz + sim.sinks.angular_momentum_z() if sim.sinks is not None else lz
 
 
 # a run log row warns when the numerical drift of L_z or of the momentum (what the external
 # field gave the gas taken out) exceeds these fractions of |L_z| and of sum m|v| at the start
 LZ_DRIFT_BOUND = 1e-2
 MOMENTUM_DRIFT_BOUND = 1e-2
+# the total mass may change by round-off where sinks add up the gas they take
+MASS_ROUND_OFF = 1e-12
 
 
 def health_reference(sim):
     """The totals at the start of a run that `run_health` compares with."""
-    return {"mass": math.fsum(sim.mass), "momentum": sim.total_momentum(),
+    return {"mass": sim.total_mass(), "momentum": sim.total_momentum(),
             "lz": angular_momentum_z(sim),
             "momentum_scale": float(np.sum(sim.mass * np.linalg.norm(sim.v, axis=1)))}
 
@@ -166,14 +175,15 @@ def health_reference(sim):
 def run_health(sim, start):
     """The run log's health columns at a sync point, and the warnings they raise.
 
-    mass_total is summed exactly (math.fsum) and must not change.  L_z and the momentum change
+    mass_total (gas plus sinks) is summed exactly (math.fsum) and must not change (by more than
+    round-off, 1e-12, where sinks have taken gas).  L_z and the momentum change
     physically by what the potential gives the gas (the spiral's torque: `external_impulse`);
     what is left, over |L_z| and sum m|v| at the start, is the integration's drift (block
     steps break the pairwise cancellation of the SPH forces).  Also the spread of h and the
     deepest timestep bin (and its step in Myr).
     """
     impulse = sim.external_impulse()
-    mass = math.fsum(sim.mass)
+    mass = sim.total_mass()
     lz_drift = ((angular_momentum_z(sim) - start["lz"] - impulse[3]) / abs(start["lz"])
                 if start["lz"] else 0.0)
     p_drift = float(np.linalg.norm(sim.total_momentum() - start["momentum"] - impulse[:3])
@@ -184,7 +194,7 @@ def run_health(sim, start):
            "deepest_bin": deepest,
            "dt_min_myr": sim.params.dt_max / 2 ** deepest * units.KPC_PER_KMS_IN_MYR}
     warnings = []
-    if mass != start["mass"]:
+    if abs(mass - start["mass"]) > MASS_ROUND_OFF * start["mass"]:
         warnings.append(f"total mass changed from {start['mass']!r} to {mass!r} Msun")
     if abs(lz_drift) > LZ_DRIFT_BOUND:
         warnings.append(f"L_z drift {lz_drift:.3g} exceeds {LZ_DRIFT_BOUND:g} of |L_z|")
@@ -197,7 +207,8 @@ def run_health(sim, start):
 
 def run_disk(ics, out_dir, t_end, snapshot_every=10.0, temperature=None, two_phase=False,
              potential_options=None, threads=None, progress=False, checkpoint_every=600.0,
-             carry=(), zoom=None, **sph_options):
+             carry=(), zoom=None, disk_mass=None, sink_density_cm3=None, sink_radius_pc=None,
+             **sph_options):
     """Run a disk from the time of `ics` (0 if it has none) to `t_end` Myr, writing a snapshot
     every `snapshot_every` Myr into `out_dir`.
 
@@ -213,7 +224,12 @@ def run_disk(ics, out_dir, t_end, snapshot_every=10.0, temperature=None, two_pha
     were deleted meanwhile (Snakemake deletes a job's outputs before running it again).
     `carry` names per-particle variables of the initial conditions (in id order) copied into
     every snapshot; `zoom` (a mapping) is recorded in the configuration of a zoom
-    re-simulation (`experiments.zoom`).  Returns the snapshot paths.
+    re-simulation (`experiments.zoom`).  `disk_mass` (Msun) rescales the particle masses of
+    the initial conditions to that total (with self-gravity the disk mass is no longer a free
+    rescaling after the run, as it is without: Toomre's Q falls as 1/Sigma).
+    `sink_density_cm3` (H atoms per cm^3) and `sink_radius_pc` turn on sink particles
+    (`galsph.sph.sinks`; they need self-gravity, `gravitational_constant`); the threshold must
+    lie above the gas's mean density at the start.  Returns the snapshot paths.
     """
     set_threads(threads)
     if not (snapshot_every > 0 and t_end > 0):
@@ -223,6 +239,11 @@ def run_disk(ics, out_dir, t_end, snapshot_every=10.0, temperature=None, two_pha
     else:
         ics_ds = read_dataset(ics)
     t_start = float(ics_ds.attrs.get("time", 0.0))
+    if disk_mass is not None:
+        if not (math.isfinite(disk_mass) and disk_mass > 0):
+            raise InputError(f"disk_mass={disk_mass!r}: must be a positive number of Msun")
+        ics_ds = ics_ds.copy()
+        ics_ds["mass"] = ics_ds["mass"] * (disk_mass / float(ics_ds["mass"].sum()))
     if not t_end > t_start:
         raise InputError(f"t_end={t_end} Myr: must be after the initial conditions' time "
                          f"{t_start:g} Myr")
@@ -236,7 +257,17 @@ def run_disk(ics, out_dir, t_end, snapshot_every=10.0, temperature=None, two_pha
         pot = GalacticPotential(**potential_options)
     except (TypeError, ValueError) as exc:
         raise InputError(f"potential: {exc}") from None
+    if sink_density_cm3 is not None:
+        if sink_radius_pc is None:
+            raise InputError("sinks need an accretion radius (sink_radius_pc)")
+        sph_options.update(sink_density=sink_density(sink_density_cm3),
+                           sink_radius=sink_radius_pc * 1e-3)
     initial, temp = setup_disk(ics_ds, temperature, two_phase, snapshot_every, pot, **sph_options)
+    if sink_density_cm3 is not None:
+        mean = float(np.mean(initial.mass * (initial.params.hfact / initial.hb) ** 3))
+        if not initial.params.sink_density > mean:
+            raise InputError(f"sink density {sink_density_cm3:g} cm^-3 is not above the gas's "
+                             f"mean density at the start, {mean / sink_density(1.0):.3g} cm^-3")
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     config = {"experiment": "disk", "thesis_section": "4.5", "t_end_myr": float(t_end),
@@ -245,6 +276,8 @@ def run_disk(ics, out_dir, t_end, snapshot_every=10.0, temperature=None, two_pha
               "two_phase": bool(two_phase), "potential": dict(potential_options),
               "sph": initial.params.as_dict(), "mu": units.MU_GAS,
               "ics_config": str(ics_ds.attrs.get("config", "")), "n_particles": initial.n}
+    if disk_mass is not None:
+        config["disk_mass_msun"] = float(disk_mass)
     if zoom is not None:
         config["zoom"] = dict(zoom)
     prov = provenance(config)
@@ -287,20 +320,24 @@ def _run_disk_locked(initial, config, prov, out_dir, times, temperature, two_pha
     def write_snapshot(sim):
         t_myr = sim.time * units.KPC_PER_KMS_IN_MYR
         stats = sim.neighbour_stats()
+        left = np.isin(ics_ds["particle"].values, sim.id)  # all but the gas sinks have taken
         attrs = {"experiment": "disk", "thesis_section": "4.5", "n_particles": sim.n,
                  "temperature_k": -1.0 if two_phase else float(temperature),
                  "two_phase": int(two_phase), "lz_total": angular_momentum_z(sim),
                  "neighbours_mean": stats["mean"], "neighbours_min": stats["min"],
                  "neighbours_max": stats["max"], **prov}
-        extra = {"temperature": (temp, "K", "gas temperature (fixed, isothermal)"),
-                 "phase": (phase, "1", "two-phase run: 0 cold, 1 warm (as in the ICs); "
+        extra = {"temperature": (temp[left], "K", "gas temperature (fixed, isothermal)"),
+                 "phase": (phase[left], "1", "two-phase run: 0 cold, 1 warm (as in the ICs); "
                            "0 in a single-phase run"),
-                 **{name: (ics_ds[name].values, ics_ds[name].attrs.get("units", "1"),
+                 **{name: (ics_ds[name].values[left], ics_ds[name].attrs.get("units", "1"),
                            ics_ds[name].attrs.get("long_name", name)) for name in carry}}
         ds = snapshot_dataset(sim, DISK_UNITS, attrs, extra=extra)
         ds["rho"] = ds["rho"] * units.MSUN_KPC3_IN_MSUN_PC3
         ds["rho"].attrs.update(units="Msun pc-3", long_name="SPH density (eq 2.5)")
         ds.attrs["time"] = t_myr
+        if "sink_t_form" in ds:
+            ds["sink_t_form"] = ds["sink_t_form"] * units.KPC_PER_KMS_IN_MYR
+            ds["sink_t_form"].attrs.update(units="Myr", long_name="time the sink formed")
         path = snapshot_path(out_dir, t_myr)
         write_dataset(ds, path)
         _link(path, delivered / path.name, replace=True)
