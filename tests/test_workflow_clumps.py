@@ -185,6 +185,7 @@ def test_catalogue_and_cloud_figures_run_on_a_synthetic_disk(tmp_path):
         {"name": "syn1", "ics": "syn1", "temperature": 50, "t_end": 20, "snapshot_every": 10},
         {"name": "syn2", "ics": "syn2", "two_phase": True, "t_end": 20, "snapshot_every": 10}]
     config["zoom"] = {"runs": []}
+    config["gravity"] = {}
     config["h2"] = {"threads": 1, "runs": ["syn1", "syn2"], "sweeps": [],
                     "variants": {"runs": ["syn1"], "list": []}, "resolution_runs": ["syn1"],
                     "figures": {"single_run": "syn1", "two_phase_run": "syn2",

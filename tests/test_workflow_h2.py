@@ -26,6 +26,7 @@ def write_config(path, masses=(0.1, 1, 10), dust=True):
     config["disk"]["runs"] = [{"name": "syn", "ics": "syn", "temperature": 50, "t_end": 20,
                                "snapshot_every": 10}]
     config["zoom"] = {"runs": []}
+    config["gravity"] = {}
     config["h2"] = {
         "threads": 1, "model": {"dust": dust}, "runs": ["syn"],
         "sweeps": [{"name": "s", "run": "syn", "disk_mass_factor": list(masses),

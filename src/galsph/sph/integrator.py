@@ -31,6 +31,11 @@ the particle is evaluated (see `density`).  Two integrators share this represent
   evaluation per step.
 
 The global-timestep mode gives every particle the deepest bin any of them asks for.
+
+With self-gravity (`gravitational_constant`) the Barnes-Hut tree of `galsph.gravity` adds its
+pull to the active particles at each evaluation; with sinks (`sink_density`, `sinks`) the sink
+particles move by velocity Verlet at every evaluation, pull the gas, and take the gas that
+collapses or falls onto them, which then leaves the particle arrays.
 """
 import logging
 import math
