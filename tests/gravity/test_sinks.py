@@ -101,7 +101,7 @@ def test_a_cold_collapse_makes_sinks_that_take_the_gas(collapsed):
     assert s.mass.sum() > 0.3
     assert sim.n + s.n_accreted.sum() == n0
     assert sim.total_mass() == pytest.approx(1.0, rel=1e-12, abs=0)
-    # no sink formed inside another's radius, none formed before the gas passed the threshold
+    # none at the start: the gas (rho = 0.24) must first fall in past the threshold of 8
     assert np.all(s.t_form > 0.5)
     p = sim.total_momentum()
     scale = np.sum(sim.mass * np.linalg.norm(sim.v, axis=1)) + np.sum(

@@ -150,6 +150,16 @@ def sink_density(n_cm3):
     return float(units.number_density_to_msun_pc3(n_cm3)) / units.MSUN_KPC3_IN_MSUN_PC3
 
 
+def self_gravitating(config):
+    """Whether a run's `config` attribute (YAML, as `run_disk` writes it into every snapshot)
+    records self-gravity."""
+    try:
+        sph = (yaml.safe_load(config) or {}).get("sph") or {}
+    except (yaml.YAMLError, AttributeError):
+        return False
+    return isinstance(sph, dict) and sph.get("gravitational_constant") is not None
+
+
 def angular_momentum_z(sim):
     """Total L_z = sum m (x v_y - y v_x) in Msun kpc km/s (negative: clockwise rotation), of the
     gas and the sinks (their orbits and spins)."""

@@ -23,7 +23,6 @@ from pathlib import Path
 
 import numpy as np
 import xarray as xr
-import yaml
 
 from .. import units
 from ..chem import columns as chem_columns
@@ -31,6 +30,7 @@ from ..chem import h2 as chem
 from ..errors import InputError
 from ..io import DATASET_KINDS, describe_dataset, provenance, refuse_other_products
 from ..parallel import set_threads
+from .disk import self_gravitating
 
 log = logging.getLogger(__name__)
 
@@ -142,15 +142,6 @@ def read_frame(path, ids=None):
     return frame
 
 
-def _self_gravitating(config):
-    """Whether a snapshot's `config` attribute (YAML) records a run with self-gravity."""
-    try:
-        sph = (yaml.safe_load(config) or {}).get("sph") or {}
-    except (yaml.YAMLError, AttributeError):
-        return False
-    return isinstance(sph, dict) and sph.get("gravitational_constant") is not None
-
-
 def _check_factor(name, value):
     if not (isinstance(value, (int, float, np.number)) and math.isfinite(value) and value > 0):
         raise InputError(f"{name}={value!r}: must be a positive number")
@@ -260,7 +251,7 @@ def post_process(run_dir, disk_mass_factor=1.0, photodissociation_factor=1.0, pa
         bar = tqdm(total=len(series), unit="snapshot", desc=f"h2 {Path(run_dir).name}")
     _, first_path = next(frames)
     prev = read_frame(first_path)
-    if factor_m != 1.0 and _self_gravitating(prev["config"]):
+    if factor_m != 1.0 and self_gravitating(prev["config"]):
         raise InputError(f"disk_mass_factor={factor_m:g}: {run_dir} ran with self-gravity, so "
                          "its gas moves as its mass makes it; another disk mass needs its own "
                          "run (galsph disk --disk-mass)")

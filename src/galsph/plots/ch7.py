@@ -26,6 +26,7 @@ from ..analysis.pattern import snapshot_potential
 from ..analysis.radial_profile import ring_metrics
 from ..analysis.toomre import toomre_profile
 from ..errors import InputError
+from ..experiments.disk import self_gravitating
 from .common import input_errors, pyplot, read_snapshot, save_png, write_csv
 
 SNAPSHOT_VARIABLES = ("x", "y", "z", "vx", "vy", "vz", "mass", "h", "temperature")
@@ -42,13 +43,6 @@ def disk_mass(ds):
     return float(ds["mass"].sum()) + sink_mass(ds)
 
 
-def self_gravitating(ds):
-    import yaml
-
-    sph = (yaml.safe_load(ds.attrs.get("config", "")) or {}).get("sph") or {}
-    return sph.get("gravitational_constant") is not None
-
-
 def snapshot_toomre(ds):
     """Q(R) of a snapshot (`toomre_profile`) as a frame."""
     return pd.DataFrame(toomre_profile(
@@ -57,7 +51,7 @@ def snapshot_toomre(ds):
 
 
 def label(path, ds):
-    gravity = "self-gravity" if self_gravitating(ds) else "no self-gravity"
+    gravity = "self-gravity" if self_gravitating(ds.attrs.get("config", "")) else "no self-gravity"
     return (f"{Path(path).parent.name}: {disk_mass(ds):.2g} Msun, {gravity}, "
             f"{float(ds.attrs['time']):g} Myr")
 
@@ -67,7 +61,7 @@ def fig7_1(paths, out):
     from .ch4 import Snap, _map_panel, _map_rows, render
 
     snaps = [Snap(p, read_snapshot("--snapshots", p, SNAPSHOT_VARIABLES)) for p in paths]
-    if not self_gravitating(snaps[0].ds):
+    if not self_gravitating(snaps[0].ds.attrs.get("config", "")):
         raise InputError(f"--snapshots: {paths[0]} is not from a run with self-gravity")
     plt = pyplot()
     fig, axes = plt.subplots(1, len(snaps) + 1, figsize=(4.6 * (len(snaps) + 1), 4.4),
@@ -84,7 +78,7 @@ def fig7_1(paths, out):
         ring = ring_metrics(snap.ds["x"].values, snap.ds["y"].values, snap.ds["mass"].values)
         common = {"panel": "ab"[k], "run": snap.run, "time_myr": snap.time,
                   "n_particles": snap.n, "disk_mass_msun": disk_mass(snap.ds),
-                  "self_gravity": self_gravitating(snap.ds)}
+                  "self_gravity": self_gravitating(snap.ds.attrs.get("config", ""))}
         numbers.append(pd.DataFrame({**common, "quantity": ["A4_6_9p5",
                                                             "radial_max_over_min_6_9p5",
                                                             "sink_mass_msun"],
@@ -125,7 +119,7 @@ def collapse(run_dirs, out):
         for k, path in enumerate(run_snapshots(run)):
             ds = read_snapshot("--runs", path, SNAPSHOT_VARIABLES)
             if k == 0:
-                if not self_gravitating(ds):
+                if not self_gravitating(ds.attrs.get("config", "")):
                     raise InputError(f"--runs: {run} did not run with self-gravity")
                 q = snapshot_toomre(ds)
                 q.insert(0, "run", Path(run).name)

@@ -625,9 +625,12 @@ class Simulation:
         """The self-gravity tree of the current positions, softened by h or the fixed
         `gravity_softening`: a tree of its own, with leaves of 16 (on the engine's kd-tree,
         leaves of 32, a disk step took 5-20% longer: benchmarks/2026-12-24-sinks)."""
-        p = self.params
-        soft = self.h if p.gravity_softening is None else p.gravity_softening
-        return gravity_tree.GravityTree(self.x, self.mass, soft)
+        return gravity_tree.GravityTree(self.x, self.mass, self._softening())
+
+    def _softening(self):
+        """Each particle's gravitational softening: its h, or the fixed `gravity_softening`."""
+        eps = self.params.gravity_softening
+        return self.h if eps is None else np.full(self.n, eps)
 
     def _move_sinks(self, tick, gtree):
         """The sinks' accelerations at `tick` (the gas by the tree `gtree`, one another, the
@@ -635,6 +638,7 @@ class Simulation:
         p = self.params
         s = self.sinks
         acc, _ = gtree.at_points(s.x, s.eps(), p.gravity_theta, p.gravitational_constant)
+        # sink on sink (a sink's own term is zero: it sits at distance 0)
         sink_pull(np.arange(s.n), s.x, s.eps(), s.x, s.mass, s.eps(), p.gravitational_constant,
                   acc)
         rate = np.zeros((s.n, 4))
@@ -659,7 +663,7 @@ class Simulation:
             taken[members] = True
         dense = idx[(self.rho[idx] > s.density) & (self.divv[idx] < 0.0) & ~taken[idx]]
         if dense.size:
-            soft = self.h if p.gravity_softening is None else np.full(self.n, p.gravity_softening)
+            soft = self._softening()
             u_th = self.u if p.eos == "adiabatic" else 1.5 * self.cs ** 2
             for i in dense[np.argsort(-self.rho[dense], kind="stable")]:
                 if taken[i] or (s.n and np.min(np.sum((s.x - self.x[i]) ** 2, axis=1))

@@ -193,10 +193,11 @@ class Sinks:
         self.radius = float(radius)
         self.softening = float(softening)
         self.id = np.zeros(0, dtype=np.int64)
-        for name in SINK_ARRAYS[1:]:
-            shape = (0, 3) if name in ("x", "v", "a", "xb", "vb", "ab", "spin") else (0,)
-            setattr(self, name, np.zeros(shape))
         self.n_accreted = np.zeros(0, dtype=np.int64)
+        self.mass = np.zeros(0)
+        self.t_form = np.zeros(0)
+        self.x, self.v, self.a, self.xb, self.vb, self.ab, self.spin = (
+            np.zeros((0, 3)) for _ in range(7))
         self.ext_rate = np.zeros((0, 4))
         self.tb = 0
         self.next_due = NEVER
@@ -213,10 +214,10 @@ class Sinks:
 
     # ------------------------------------------------------------------ motion
     def predict(self, tick, tick_dt):
-        """Positions (and velocities, first order) at `tick` from the last update."""
+        """Positions at `tick` from the last update (the velocities follow in `kick`, which
+        comes at every evaluation)."""
         dt = (tick - self.tb) * tick_dt
         self.x = self.xb + dt * self.vb + 0.5 * dt * dt * self.ab
-        self.v = self.vb + dt * self.ab
 
     def kick(self, tick, tick_dt, acc, ext_rate, ticks_per_dtmax, force_factor, max_bin):
         """Close the step at `tick` with the new accelerations `acc` (external field included,
