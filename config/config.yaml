@@ -161,8 +161,10 @@ chapter3:
 # every key and its thesis default: workflow/schemas/config.schema.yaml). Each run at disk mass
 # x 1 and photodissociation x 1; the 50 K run swept over disk mass and photodissociation x {0.1,
 # 1, 10} (9 points, each its own target); the model choices (dust, column length, column lag,
-# sub-steps) on the 50 K run at 10 Myr and at 2 Myr snapshots; the fraction against N from the
-# Chapter 4 convergence runs. About a minute per 1e5-particle post-processing on 2 cores.
+# sub-steps) on the 50 K run's 10 Myr snapshots (config/thesis.yaml: on its 2 Myr ones; adding
+# T50-tracks to variants.runs here gives both cadences, 6 jobs and about 4 job-minutes more);
+# the fraction against N from the Chapter 4 convergence runs. About a minute per 1e5-particle
+# post-processing on 2 cores.
 h2:
   threads: 1
   model: {recombination_efficiency: 0.3, zeta_cr: 6.0e-18, zeta_diss0: 4.17e-11, dust: true,
@@ -173,7 +175,7 @@ h2:
     - {name: mass-photo, run: T50, disk_mass_factor: [0.1, 1, 10],
        photodissociation_factor: [0.1, 1, 10]}
   variants:
-    runs: [T50, T50-tracks]
+    runs: [T50]
     list:
       - {name: no-dust, dust: false}
       - {name: smoothing-length, column: smoothing-length}

@@ -11,3 +11,8 @@ show-failed-logs: true
 # scheduler anyway; one pass every 10 s besides that costs ~7 s of wall time on 400 one-second
 # jobs (benchmarks/2026-12-21-scheduler).
 max-jobs-per-timespan: "1000/10s"
+# The ILP scheduler (Snakemake's default where PuLP is installed, as here) builds and solves a
+# model of every ready job on every pass; the greedy one takes them by priority (the rules'
+# `priority`) then input size. On benchmarks/2026-12-21-scheduler's 400 jobs Snakemake used
+# 7.7 + 1.4 s of CPU greedy against 16.3 + 2.7 s ILP (2026-12-24, this VM).
+scheduler: greedy

@@ -383,7 +383,7 @@ properties:
         default: {}
         additionalProperties: false
         properties:
-          runs: {type: array, minItems: 1, items: {type: string}, default: [T50, T50-tracks]}
+          runs: {type: array, minItems: 1, items: {type: string}, default: [T50]}
           list:
             type: array
             default:
