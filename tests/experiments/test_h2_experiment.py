@@ -103,6 +103,40 @@ def test_bad_input(runs, tmp_path):
         post_process(bad)
 
 
+def test_gas_accreted_by_sinks_leaves_the_sums(runs, tmp_path):
+    """In a run with sinks, particles disappear: from the first snapshot without them their
+    fraction is NaN and the totals are the remaining gas's.  With the smoothing-length column
+    each particle's H2 depends on its own track only, so every other particle keeps its fraction
+    exactly as in the run where nothing was accreted."""
+    from galsph.experiments.disk import SNAPSHOT_NAME
+
+    full = post_process(runs / "sorted", column="smoothing-length")
+    run = tmp_path / "sinks"
+    gone = {30.0: np.arange(0, N, 7), 50.0: np.arange(3, N, 11)}  # accreted by these times
+
+    def accreted(t):
+        return np.concatenate([[], *(ids for when, ids in gone.items() if when <= t)])
+
+    for t in full["time"].values:
+        ds = synthetic_frame(N, t)
+        ds = ds.isel(particle=np.setdiff1d(np.arange(N), accreted(t)))
+        if t >= 30.0:
+            ds["sink_mass"] = ("sink", np.array([1e6]))
+        write_dataset(ds, run / SNAPSHOT_NAME.format(t))
+    ds = post_process(run, column="smoothing-length")
+    f, f_full = ds["h2_fraction"].values, full["h2_fraction"].values
+    lost = np.array([np.isin(ds["particle"].values, accreted(t)) for t in ds["time"].values])
+    assert np.isnan(f[lost]).all() and np.isfinite(f[~lost]).all()
+    np.testing.assert_array_equal(f[~lost], f_full[~lost])
+    m = synthetic_frame(N, 0.0)["mass"].values[0]
+    np.testing.assert_allclose(ds["gas_mass"].values, m * (~lost).sum(axis=1), rtol=1e-12)
+    np.testing.assert_allclose(ds["h2_mass"].values, m * np.nansum(f, axis=1), rtol=1e-6)
+    # a particle that comes back is refused
+    write_dataset(synthetic_frame(N, 60.0), run / SNAPSHOT_NAME.format(60.0))
+    with pytest.raises(InputError, match="particle ids differ"):
+        post_process(run, column="smoothing-length")
+
+
 def test_parcel_writes_time_and_fraction():
     ds = run_parcel(600.0, 20.0, 5.0, "shock", output_every=0.5, step=0.01)
     assert ds["h2_fraction"].dims == ("time",) and ds["time"].attrs["units"] == "Myr"

@@ -9,7 +9,9 @@ from the previous one with the density and temperature of the current one and th
 previous one, N(H2) = n(H2) H (H the local disk scale height, galsph.chem.columns), unless the
 options say otherwise.  A disk-mass factor F multiplies every particle mass and density (the runs
 need not be redone: without self-gravity an isothermal run is unchanged by a change of mass
-units, Section 5.3.2); a photodissociation factor G multiplies zeta_diss(0).
+units, Section 5.3.2); a photodissociation factor G multiplies zeta_diss(0).  In a run with
+sink particles (Chapter 7) a particle a sink has accreted is no longer gas: from the first
+snapshot without it its fraction is NaN, and the totals are those of the gas left.
 
 `run_parcel(...)`: one parcel at fixed n_p and T (Fig 5.1), its column either accumulated
 behind a shock, N_H = n0 v0 t (pre-shock n0 = 1 cm^-3, v0 = 15 km/s as the thesis states; the
@@ -108,7 +110,7 @@ def _read_variables(path):
         raise InputError(f"no such file: {path}")
     try:
         with xr.open_dataset(path, engine="netcdf4") as ds:
-            keep = [v for v in (*REQUIRED, "phase", "parent") if v in ds]
+            keep = [v for v in (*REQUIRED, "phase", "parent", "sink_mass") if v in ds]
             return ds[keep].load()
     except Exception as exc:  # netCDF4 raises OSError, ValueError, RuntimeError...
         raise InputError(f"{path} is not a readable netCDF dataset ({exc})") from None
@@ -116,7 +118,8 @@ def _read_variables(path):
 
 def read_frame(path, ids=None):
     """The arrays of one snapshot, in particle-id order: x y z h (kpc), mass (Msun), rho (g cm-3),
-    temperature (K), phase, ids; checked against `ids` (those of the first frame)."""
+    temperature (K), phase, ids; checked against `ids` (those of the previous frame): the same,
+    or, where the snapshot holds sinks, those ids less the particles the sinks accreted."""
     ds = _read_variables(path)
     missing = _missing(ds)
     if missing:
@@ -135,7 +138,11 @@ def read_frame(path, ids=None):
     frame["time"] = float(ds.attrs.get("time", np.nan))
     frame["config"] = str(ds.attrs.get("config", ""))
     if ids is not None and (frame["ids"].shape != ids.shape or np.any(frame["ids"] != ids)):
-        raise InputError(f"{path}: its particle ids differ from the first snapshot's")
+        kept = np.isin(frame["ids"], ids)
+        if "sink_mass" not in ds or frame["ids"].size > ids.size or not kept.all():
+            raise InputError(f"{path}: its particle ids differ from the previous snapshot's"
+                             + ("" if "sink_mass" in ds else " (and it holds no sinks that "
+                                "could have accreted the missing ones)"))
     for v in ("rho", "temperature", "h", "mass"):
         if np.any(~(frame[v] > 0)):
             raise InputError(f"{path}: {v} must be positive and finite for every particle")
@@ -225,9 +232,10 @@ def post_process(run_dir, disk_mass_factor=1.0, photodissociation_factor=1.0, pa
     photodissociation factor is replaced by `photodissociation_factor`); `options` are those of
     `h2_options`.  `initial` (a Dataset of this function, or its path) starts a zoom
     re-simulation from the H2 of the run it came from (`initial_fractions`) instead of 0.
-    Returns a Dataset: h2_fraction (time, particle), h2_mass, gas_mass, h2_mass_fraction,
-    column_length_median (time), temperature (particle), scalar coordinates disk_mass_factor
-    and photodissociation_factor, and every parameter as an attribute.
+    Returns a Dataset: h2_fraction (time, particle; NaN once a sink has accreted the
+    particle), h2_mass, gas_mass, h2_mass_fraction, column_length_median (time), temperature
+    (particle, at its last snapshot as gas), scalar coordinates disk_mass_factor and
+    photodissociation_factor, and every parameter as an attribute.
     """
     import dataclasses
 
@@ -275,14 +283,26 @@ def post_process(run_dir, disk_mass_factor=1.0, photodissociation_factor=1.0, pa
     gas_mass = [float(mass.sum())]
     if bar is not None:
         bar.update(1)
+    alive = np.arange(n)  # positions in `ids` of the particles still gas
+    temperature = prev["temperature"].copy()
     for k, (t_now, path) in enumerate(frames, start=1):
-        now = read_frame(path, ids)
+        now = read_frame(path, ids[alive])
+        if now["ids"].size < alive.size:  # accreted by sinks since the previous snapshot
+            left = np.searchsorted(ids[alive], now["ids"])
+            alive = alive[left]
+            f, prev_np, prev_len = f[left], prev_np[left], prev_len[left]
+            prev = {**prev, "temperature": prev["temperature"][left]}
         now_np = chem.number_density(now["rho"] * factor_m)
         now_len = frame_column_length(now, options)
         dt = (t_now - times[k - 1]) * units.MYR_S
         f = chem.advance_frame(f, prev_np, now_np, prev["temperature"], now["temperature"],
                                prev_len, now_len, dt, options["substeps"], p, mode)
-        out[k] = f
+        if alive.size < n:
+            out[k] = np.nan
+            out[k, alive] = f
+        else:
+            out[k] = f
+        temperature[alive] = now["temperature"]
         mass = now["mass"] * factor_m
         h2_mass.append(float(np.sum(mass * f)))
         gas_mass.append(float(mass.sum()))
@@ -319,8 +339,8 @@ def post_process(run_dir, disk_mass_factor=1.0, photodissociation_factor=1.0, pa
          "column_length_median": ("time", np.array(length_median),
                                   {"units": "pc", "long_name": f"median column length "
                                    f"({options['column']})"}),
-         "temperature": ("particle", np.asarray(prev["temperature"]),
-                         {"units": "K", "long_name": "gas temperature (last snapshot)"})},
+         "temperature": ("particle", temperature,
+                         {"units": "K", "long_name": "gas temperature (last snapshot as gas)"})},
         coords={"time": ("time", times, {"units": "Myr", "long_name": "time"}),
                 "particle": ("particle", ids, {"units": "1", "long_name": "particle id"}),
                 "disk_mass_factor": ((), factor_m, {"units": "1", "long_name":
