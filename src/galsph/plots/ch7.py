@@ -9,7 +9,7 @@ similar to Figure 4.4d"), beside the same gas without self-gravity at the same t
 (Fig 4.4d's run), and Toomre's Q(R) of each (`galsph.analysis.toomre`).  Writes the PNG, the
 CSV of its map cells and fig7_1_numbers.csv: Q(R) and the ring/arm measures of both
 (`analysis.radial_profile`: the m = 4 amplitude and Sigma(R)'s radial max/min) and the mass in
-sinks.
+sinks, which the maps draw as red circles.
 
 collapse: for disks of several masses run with self-gravity and sinks, the mass in sinks (the
 collapsed gas) against time, and Q(R) of each at its first snapshot.  Writes the PNG, its CSV
@@ -22,7 +22,7 @@ import numpy as np
 import pandas as pd
 
 from .. import units
-from ..analysis.pattern import snapshot_potential
+from ..analysis.pattern import pattern_omega, snapshot_potential, snapshot_time, to_pattern_frame
 from ..analysis.radial_profile import ring_metrics
 from ..analysis.toomre import toomre_profile
 from ..errors import InputError
@@ -41,6 +41,27 @@ def sink_mass(ds):
 def disk_mass(ds):
     """Gas plus sinks, Msun."""
     return float(ds["mass"].sum()) + sink_mass(ds)
+
+
+def sink_positions(ds):
+    """Pattern-frame x, y (kpc) and mass (Msun) of a snapshot's sinks (empty without them),
+    in the frame of the maps (`plots.ch4.render`)."""
+    if "sink_mass" not in ds or ds.sizes.get("sink", 0) == 0:
+        return np.empty(0), np.empty(0), np.empty(0)
+    x, y = ds["sink_x"].values, ds["sink_y"].values
+    spiral = snapshot_potential(ds).spiral
+    if spiral is not None:
+        x, y = to_pattern_frame(x, y, snapshot_time(ds), pattern_omega(spiral))
+    return x, y, ds["sink_mass"].values
+
+
+def draw_sinks(ax, ds):
+    """The sinks of a snapshot as red circles on its map, area by mass."""
+    x, y, m = sink_positions(ds)
+    if m.size:
+        ax.scatter(x, y, s=2 + 30 * m / m.max(), facecolors="none",
+                   edgecolors="tab:red", linewidths=0.7, label=f"{m.size} sinks")
+        ax.legend(fontsize=7, loc="upper right")
 
 
 def snapshot_toomre(ds):
@@ -71,6 +92,7 @@ def fig7_1(paths, out):
     for k, snap in enumerate(snaps):
         cmap = render(snap, FULL_DISK)
         im = _map_panel(axes[k], cmap, f"{'ab'[k]}) {label(snap.path, snap.ds)}")
+        draw_sinks(axes[k], snap.ds)
         rows.append(_map_rows(cmap, k, snap))
         q = snapshot_toomre(snap.ds)
         axes[-1].plot(q["r_kpc"], q["q_thermal"], label=f"{'ab'[k]}) thermal")
