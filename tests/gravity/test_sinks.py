@@ -5,7 +5,8 @@ import pytest
 
 from galsph.sph import Simulation, SPHParameters
 from galsph.sph.integrator import PER_PARTICLE
-from galsph.sph.sinks import SINK_ARRAYS, Sinks, forms_sink, group_energies
+from galsph.sph.neighbours import KDTree
+from galsph.sph.sinks import SINK_ARRAYS, Sinks, forms_sink, group_energies, within
 
 
 def totals(m, x, v, sinks):
@@ -52,6 +53,21 @@ def test_group_energies_of_a_pair_on_a_circular_orbit():
     assert not forms_sink(e_kin, 1.2, e_rot, e_grav)  # alpha = 0.6 > 1/2
     assert not forms_sink(1.8, 0.8, 1.8, e_grav)  # alpha + beta = 1.3 > 1
     assert not forms_sink(e_kin, e_th, e_rot, 0.0)
+
+
+def test_the_group_of_a_candidate_is_every_particle_within_the_radius():
+    """`within` walks the kd-tree: the same indices, in index order, as testing every particle,
+    on a clumped set and for radii from below a leaf's size to beyond the whole set."""
+    rng = np.random.default_rng(8)
+    x = np.concatenate([rng.normal(scale=0.05, size=(3000, 3)),
+                        rng.uniform(-1, 1, size=(3000, 3))])
+    x = np.ascontiguousarray(x[KDTree.build_order(x, 16)])
+    tree = KDTree(x.shape[0], 16)
+    tree.refit(x, np.full(x.shape[0], 0.01))
+    for radius in (0.003, 0.02, 0.1, 0.5, 5.0):
+        for centre in (x[0], x[4000], np.array([0.3, -0.2, 0.9]), np.array([3.0, 0.0, 0.0])):
+            brute = np.flatnonzero(np.sum((x - centre) ** 2, axis=1) < radius ** 2)
+            np.testing.assert_array_equal(within(x, centre, radius, *tree.arrays()), brute)
 
 
 def test_accretion_takes_bound_gas_inside_the_radius_only():

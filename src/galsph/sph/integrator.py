@@ -663,13 +663,14 @@ class Simulation:
             taken[members] = True
         dense = idx[(self.rho[idx] > s.density) & (self.divv[idx] < 0.0) & ~taken[idx]]
         if dense.size:
+            self.tree.refit(self.x, self.h)  # the boxes `within` walks, at these positions
             soft = self._softening()
             u_th = self.u if p.eos == "adiabatic" else 1.5 * self.cs ** 2
             for i in dense[np.argsort(-self.rho[dense], kind="stable")]:
                 if taken[i] or (s.n and np.min(np.sum((s.x - self.x[i]) ** 2, axis=1))
                                 < s.radius ** 2):
                     continue
-                members = within(self.x, self.x[i], s.radius)
+                members = within(self.x, self.x[i], s.radius, *self.tree.arrays())
                 members = members[~taken[members]]
                 if forms_sink(*group_energies(members, self.x, self.v, self.mass, soft, u_th,
                                               g)):

@@ -36,6 +36,7 @@ from numba import njit, prange
 
 from ..gravity.direct import pair_sum
 from ..gravity.softening import pair_terms
+from .neighbours import SLICE_COLS, walk
 
 NEVER = np.iinfo(np.int64).max  # next_due while there is no sink
 # per-sink arrays, in the order they are checkpointed (prefixed "sink_")
@@ -99,20 +100,34 @@ def _accretion_choice(idx, x, v, sx, sv, sm, radius, g):
 
 
 @njit(cache=True, error_model="numpy")
-def within(x, centre, radius):
-    """Indices of the particles within `radius` of `centre`, in index order."""
+def within(x, centre, radius, depth, start, end, box_lo, box_hi, hmax):
+    """Indices of the particles within `radius` of `centre`, in index order, found through the
+    engine's kd-tree (`neighbours.KDTree.arrays()`; its boxes must bound the positions `x`):
+    the leaves a walk keeps are in index order, and only their particles are tested."""
+    out = np.empty((64, SLICE_COLS), dtype=np.int64)
+    stack = np.empty(2 * depth + 4, dtype=np.int64)
+    nleaf = walk(centre, centre, radius, False, 0, depth, start, end, box_lo, box_hi, hmax, out,
+                 0, stack)
+    while nleaf < 0:
+        out = np.empty((2 * out.shape[0], SLICE_COLS), dtype=np.int64)
+        nleaf = walk(centre, centre, radius, False, 0, depth, start, end, box_lo, box_hi, hmax,
+                     out, 0, stack)
     r2 = radius * radius
-    out = np.empty(x.shape[0], dtype=np.int64)
+    total = 0
+    for r in range(nleaf):
+        total += end[out[r, 0]] - start[out[r, 0]]
+    found = np.empty(total, dtype=np.int64)
     n = 0
-    for i in range(x.shape[0]):
-        d2 = 0.0
-        for a in range(3):
-            d = x[i, a] - centre[a]
-            d2 += d * d
-        if d2 < r2:
-            out[n] = i
-            n += 1
-    return out[:n]
+    for r in range(nleaf):
+        for i in range(start[out[r, 0]], end[out[r, 0]]):
+            d2 = 0.0
+            for a in range(3):
+                d = x[i, a] - centre[a]
+                d2 += d * d
+            if d2 < r2:
+                found[n] = i
+                n += 1
+    return found[:n]
 
 
 @njit(cache=True, error_model="numpy")
