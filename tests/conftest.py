@@ -1,4 +1,4 @@
-"""Fixtures shared by the workflow tests, and how pytest-xdist shares the tests out."""
+"""Fixtures shared by the workflow tests."""
 import os
 
 import pytest
@@ -29,14 +29,3 @@ def smoke_workflow(tmp_path_factory):
     result = snakemake(workdir, REPO / "config" / "smoke.yaml", "--cores", "2", timeout=1800)
     assert result.returncode == 0, result.stderr[-5000:]
     return workdir
-
-
-@pytest.hookimpl(tryfirst=True)
-def pytest_collection_modifyitems(config, items):
-    """Under `pytest -n N --dist loadgroup` (the README's test command), a test file runs on one
-    worker, so its module fixtures are built once, and every test of the smoke workflow runs on
-    the same one, so the session fixture `smoke_workflow` runs the workflow once."""
-    for item in items:
-        group = ("smoke_workflow" if "smoke_workflow" in getattr(item, "fixturenames", ())
-                 else item.nodeid.split("::")[0])
-        item.add_marker(pytest.mark.xdist_group(group))
