@@ -108,7 +108,7 @@ def test_gas_accreted_by_sinks_leaves_the_sums(runs, tmp_path):
     fraction is NaN and the totals are the remaining gas's.  With the smoothing-length column
     each particle's H2 depends on its own track only, so every other particle keeps its fraction
     exactly as in the run where nothing was accreted."""
-    from galsph.experiments.disk import SNAPSHOT_NAME
+    from galsph.names import snapshot_name
 
     full = post_process(runs / "sorted", column="smoothing-length")
     run = tmp_path / "sinks"
@@ -122,7 +122,7 @@ def test_gas_accreted_by_sinks_leaves_the_sums(runs, tmp_path):
         ds = ds.isel(particle=np.setdiff1d(np.arange(N), accreted(t)))
         if t >= 30.0:
             ds["sink_mass"] = ("sink", np.array([1e6]))
-        write_dataset(ds, run / SNAPSHOT_NAME.format(t))
+        write_dataset(ds, run / snapshot_name(t))
     ds = post_process(run, column="smoothing-length")
     f, f_full = ds["h2_fraction"].values, full["h2_fraction"].values
     lost = np.array([np.isin(ds["particle"].values, accreted(t)) for t in ds["time"].values])
@@ -132,7 +132,7 @@ def test_gas_accreted_by_sinks_leaves_the_sums(runs, tmp_path):
     np.testing.assert_allclose(ds["gas_mass"].values, m * (~lost).sum(axis=1), rtol=1e-12)
     np.testing.assert_allclose(ds["h2_mass"].values, m * np.nansum(f, axis=1), rtol=1e-6)
     # a particle that comes back is refused
-    write_dataset(synthetic_frame(N, 60.0), run / SNAPSHOT_NAME.format(60.0))
+    write_dataset(synthetic_frame(N, 60.0), run / snapshot_name(60.0))
     with pytest.raises(InputError, match="particle ids differ"):
         post_process(run, column="smoothing-length")
 

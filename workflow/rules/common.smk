@@ -9,6 +9,8 @@ import pandas as pd
 import yaml
 from snakemake.utils import Paramspace
 
+from galsph.names import snapshot_name
+
 # Rules call the `galsph` command installed beside the Python running Snakemake, so an
 # unactivated virtual environment works too.
 envvars:
@@ -209,7 +211,7 @@ def disk_times(run):
 
 def disk_snapshot(name, t):
     """Path of the snapshot of disk run `name` at t Myr."""
-    return f"results/disk/{name}/snapshot_{float(t):07.2f}Myr.nc"
+    return f"results/disk/{name}/{snapshot_name(t)}"
 
 
 def disk_options(run):

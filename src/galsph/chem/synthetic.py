@@ -17,8 +17,7 @@ import yaml
 
 from .. import units
 from ..io import write_dataset
-
-SNAPSHOT_NAME = "snapshot_{:07.2f}Myr.nc"
+from ..names import snapshot_name
 
 
 def synthetic_frame(n, t_myr, seed=1, temperature=50.0, disk_mass=5e8, rho0=0.01,
@@ -75,5 +74,5 @@ def write_synthetic_run(out_dir, n=2000, t_end=100.0, every=10.0, shuffle=True, 
         if shuffle:
             order = np.random.default_rng(1000 + k).permutation(n)
             ds = ds.isel(particle=order)
-        paths.append(write_dataset(ds, out_dir / SNAPSHOT_NAME.format(t)))
+        paths.append(write_dataset(ds, out_dir / snapshot_name(t)))
     return paths

@@ -25,6 +25,7 @@ from .. import units
 from ..errors import InputError
 from ..io import (Checkpointer, atomic_write, provenance, read_dataset, require,
                   remove_stale_temporaries, run_lock, snapshot_dataset, write_dataset)
+from ..names import SNAPSHOT_GLOB, snapshot_name
 from ..parallel import set_threads
 from ..potentials import GalacticPotential
 from ..sph import Simulation, SPHParameters
@@ -49,7 +50,6 @@ FORCE_CRITERION = "hydro"
 # Sigma(R) 0.4-0.6% (L1), the density percentiles < 0.5% and the velocity dispersions < 0.6%
 # apart (README, "disk timestep"; benchmarks/2026-12-18-signal-speed).
 SIGNAL_SPEED = "phantom"
-SNAPSHOT_NAME = "snapshot_{:07.2f}Myr.nc"
 
 
 class PotentialInEngineTime:
@@ -75,7 +75,7 @@ def snapshot_times(t_end, every):
 
 
 def snapshot_path(out_dir, t_myr):
-    return Path(out_dir) / SNAPSHOT_NAME.format(t_myr)
+    return Path(out_dir) / snapshot_name(t_myr)
 
 
 def _link(source, target, replace):
@@ -312,7 +312,7 @@ def _run_disk_locked(initial, config, prov, out_dir, times, temperature, two_pha
         log_path.unlink(missing_ok=True)  # a fresh start, not a resume: a fresh log
         shutil.rmtree(delivered, ignore_errors=True)
     else:
-        for kept in sorted(delivered.glob("snapshot_*Myr.nc")):
+        for kept in sorted(delivered.glob(SNAPSHOT_GLOB)):
             _link(kept, out_dir / kept.name, replace=False)
     wall_start = time.perf_counter()
     last = {"wall": wall_start, "t": float(times[0])}

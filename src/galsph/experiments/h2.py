@@ -19,7 +19,6 @@ layer's length is then n0 v0 t / n_p), or over a fixed length.
 """
 import logging
 import math
-import re
 import time as _time
 from pathlib import Path
 
@@ -31,12 +30,12 @@ from ..chem import columns as chem_columns
 from ..chem import h2 as chem
 from ..errors import InputError
 from ..io import DATASET_KINDS, describe_dataset, provenance, refuse_other_products
+from ..names import SNAPSHOT_PATTERN
 from ..parallel import set_threads
 from .disk import self_gravitating
 
 log = logging.getLogger(__name__)
 
-SNAPSHOT_PATTERN = re.compile(r"^snapshot_(\d+(?:\.\d+)?)Myr\.nc$")
 REQUIRED = ("x", "y", "z", "mass", "rho", "h", "temperature")
 DENSITY_TO_G_CM3 = {"Msun pc-3": units.MSUN_PC3_IN_G_CM3, "g cm-3": 1.0,
                     "Msun kpc-3": units.MSUN_PC3_IN_G_CM3 * 1e-9}

@@ -27,6 +27,7 @@ from ..analysis.radial_profile import ring_metrics
 from ..analysis.toomre import toomre_profile
 from ..errors import InputError
 from ..experiments.disk import self_gravitating
+from ..names import SNAPSHOT_GLOB
 from .common import input_errors, pyplot, read_snapshot, save_png, write_csv
 
 SNAPSHOT_VARIABLES = ("x", "y", "z", "vx", "vy", "vz", "mass", "h", "temperature")
@@ -128,7 +129,7 @@ def fig7_1(paths, out):
 
 
 def run_snapshots(run_dir):
-    paths = sorted(Path(run_dir).glob("snapshot_*Myr.nc"))
+    paths = sorted(Path(run_dir).glob(SNAPSHOT_GLOB))
     if not paths:
         raise InputError(f"--runs: {run_dir} holds no disk snapshots")
     return paths
