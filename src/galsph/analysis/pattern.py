@@ -52,30 +52,30 @@ def minimum_flow_azimuths(spiral, r):
     return np.sort(np.mod(-ccw, 2.0 * np.pi), axis=-1)
 
 
-def arm_phase(spiral, x, y):
-    """Clockwise azimuth past the nearest potential minimum upstream, in [0, 2 pi / N), of
-    pattern-frame positions (kpc); constant along a (logarithmic) arm."""
+def _past_first_minimum(spiral, x, y):
+    """Clockwise azimuth of pattern-frame positions (kpc) past arm 0's potential minimum at
+    their radius (unwrapped): the minimum of arm k at radius r is at ccw azimuth
+    ln(r/r0)/tan(alpha) + 2 pi k/N (t = 0)."""
     x = np.asarray(x, dtype=np.float64)
     y = np.asarray(y, dtype=np.float64)
     r = np.hypot(x, y)
-    theta = flow_azimuth(x, y)
-    # the minimum of arm k at radius r: ccw azimuth ln(r/r0)/tan(alpha) + 2 pi k/N (t = 0)
     first_min = np.mod(-np.log(r / spiral.r0) / math.tan(math.radians(spiral.pitch_angle)),
                        2.0 * np.pi)
-    return np.mod(theta - first_min, 2.0 * np.pi / spiral.n_arms)
+    return flow_azimuth(x, y) - first_min
+
+
+def arm_phase(spiral, x, y):
+    """Clockwise azimuth past the nearest potential minimum upstream, in [0, 2 pi / N), of
+    pattern-frame positions (kpc); constant along a (logarithmic) arm."""
+    return np.mod(_past_first_minimum(spiral, x, y), 2.0 * np.pi / spiral.n_arms)
 
 
 def arm_index(spiral, x, y):
     """Which of the N arms (0..N-1) a pattern-frame position has just passed (its nearest
     minimum upstream)."""
-    x = np.asarray(x, dtype=np.float64)
-    y = np.asarray(y, dtype=np.float64)
-    r = np.hypot(x, y)
-    theta = flow_azimuth(x, y)
-    first_min = np.mod(-np.log(r / spiral.r0) / math.tan(math.radians(spiral.pitch_angle)),
-                       2.0 * np.pi)
     width = 2.0 * np.pi / spiral.n_arms
-    return (np.mod(theta - first_min, 2.0 * np.pi) // width).astype(np.int64) % spiral.n_arms
+    return ((np.mod(_past_first_minimum(spiral, x, y), 2.0 * np.pi) // width).astype(np.int64)
+            % spiral.n_arms)
 
 
 def arm_curve(spiral, r, arm, phase):
