@@ -14,8 +14,9 @@ import xarray as xr
 import yaml
 
 from galsph import cli, export, units
-from galsph.experiments.disk import ICS_KIND, ICS_VARIABLES, SNAPSHOT_NAME
+from galsph.experiments.disk import ICS_KIND, ICS_VARIABLES
 from galsph.io import CF_CONVENTIONS, read_dataset, write_dataset
+from galsph.names import snapshot_name
 
 N = 64
 KPC_CM = units.KPC_CM
@@ -52,7 +53,7 @@ def run_dir(tmp_path):
     folder = tmp_path / "run"
     for k, t in enumerate((0.0, 10.0, 20.0)):
         write_dataset(disk_like(seed=k, experiment="disk", time=t),
-                      folder / SNAPSHOT_NAME.format(t))
+                      folder / snapshot_name(t))
     (folder / "run_log.csv").write_text("time_myr\n0\n")
     return folder
 
@@ -168,7 +169,7 @@ def test_ics_from_phantom_round_trip(ics_file, tmp_path, capsys):
     again = tmp_path / "run_00001"
     assert run(["export", tmp_path / "run", "--format", "phantom", "--out", again],
                capsys)[0] == 0
-    snap = read_dataset(tmp_path / "run" / SNAPSHOT_NAME.format(2.0))
+    snap = read_dataset(tmp_path / "run" / snapshot_name(2.0))
     import sarracen
 
     sdf = sarracen.read_phantom(str(again))
@@ -286,13 +287,13 @@ def test_gadget_hdf5_reads_back_with_pynbody(ics_file, tmp_path, capsys):
 # --- run folders ------------------------------------------------------------------------------
 
 def test_run_folder_gives_its_last_snapshot_or_the_one_at_time(run_dir, tmp_path, capsys):
-    assert export.find_snapshot(run_dir) == run_dir / SNAPSHOT_NAME.format(20.0)
-    assert export.find_snapshot(run_dir, 10.0) == run_dir / SNAPSHOT_NAME.format(10.0)
+    assert export.find_snapshot(run_dir) == run_dir / snapshot_name(20.0)
+    assert export.find_snapshot(run_dir, 10.0) == run_dir / snapshot_name(10.0)
     out = tmp_path / "t10.hdf5"
     rc, err = run(["export", run_dir, "--time", "10", "--format", "gadget-hdf5", "--out", out],
                   capsys)
     assert rc == 0, err
-    want = read_dataset(run_dir / SNAPSHOT_NAME.format(10.0))
+    want = read_dataset(run_dir / snapshot_name(10.0))
     with h5py.File(out, "r") as f:
         assert f["Header"].attrs["Time"] * units.KPC_PER_KMS_IN_MYR == pytest.approx(10.0)
         np.testing.assert_array_equal(f["PartType0/Coordinates"][:, 0], want["x"].values)
