@@ -39,7 +39,7 @@ def _disk():
     rng = np.random.default_rng(1)
     names = ("x", "y", "z", "vx", "vy", "vz", "mass", "rho", "h", "temperature")
     return _particles({k: rng.random(N) for k in names}, "disk", time=100.0,
-                      time_units="Myr")
+                      time_units="Myr", config="potential: {}\n")  # as galsph disk writes it
 
 
 def _catalogue():
@@ -74,6 +74,10 @@ def bad(tmp_path_factory):
     chapter3.attrs["experiment"] = "chapter3"
     write_dataset(chapter3, d / "chapter3.nc")
     p["chapter3"] = d / "chapter3.nc"
+    unplaced = _disk()  # a disk snapshot that does not say which potential it ran in
+    del unplaced.attrs["config"]
+    write_dataset(unplaced, d / "unplaced.nc")
+    p["unplaced"] = d / "unplaced.nc"
     write_dataset(_catalogue(), d / "catalogue.nc")
     p["catalogue"] = d / "catalogue.nc"
     write_dataset(_h2(), d / "h2.nc")
@@ -234,6 +238,8 @@ CASES = [
      "--out {out}/f.png", ["--snapshot", "catalogue.nc", "cloud catalogue"]),
     ("lv-snapshot-chapter3", "lv", "fig5_11 --catalogue {catalogue} --snapshot {chapter3} "
      "--out {out}/f.png", ["--snapshot", "chapter3.nc", "Chapter 3 snapshot"]),
+    ("lv-no-potential", "lv", "fig5_11 --catalogue {catalogue} --snapshot {unplaced} "
+     "--out {out}/f.png", ["--snapshot", "does not record the potential"]),
     ("lv-survey-binary", "lv", "fig5_11 --catalogue {catalogue} --snapshot {disk} "
      "--survey {binary_csv} --out {out}/f.png", ["survey", "binary.csv"]),
     ("lv-wedge-nan", "lv", "fig5_11 --catalogue {catalogue} --snapshot {disk} "

@@ -939,8 +939,6 @@ def _add_disk(subparsers):
 
 
 def _run_disk(args):
-    import yaml
-
     from galsph.io import read_dataset
 
     p = args.parser
@@ -976,13 +974,6 @@ def _run_disk(args):
     variables = ICS_VARIABLES + (("temperature",) if args.two_phase else ())
     ics = _read_input(p, "--ics", args.ics, lambda f: read_dataset(
         f, ICS_KIND, variables, ("potential",)))
-    try:
-        potential = yaml.safe_load(str(ics.attrs["potential"])) or {}
-    except yaml.YAMLError:
-        potential = None
-    if not isinstance(potential, dict):
-        p.error(f"--ics {args.ics}: its `potential` attribute is not a YAML mapping")
-
     try:
         paths = run_disk(ics, out_dir, args.t_end, snapshot_every=args.snapshot_every,
                          temperature=args.temperature, two_phase=args.two_phase,

@@ -125,7 +125,8 @@ def synthetic(tmp_path=None, shuffle=True):
                        "vy": ("particle", vy[order]), "vz": ("particle", 0 * x),
                        "mass": ("particle", mass[order])},
                       coords={"particle": ids[order]},
-                      attrs={"time": 100.0, "n_particles": ids.size})
+                      attrs={"time": 100.0, "n_particles": ids.size,
+                             "config": "potential: {}\n"})  # as galsph disk records it
     return cat, snap
 
 

@@ -69,7 +69,7 @@ def make_data(factor=1.0):
     snap = xr.Dataset({k: ("particle", v, {"units": u, "long_name": k})
                        for k, (v, u) in spec.items()},
                       coords={"particle": ("particle", ids, {"units": "1"})},
-                      attrs={"time": T, "time_units": "Myr", "config": ""})
+                      attrs={"time": T, "time_units": "Myr", "config": "potential: {}\n"})
     times = np.array([0.0, 50.0, T])
     frac = np.zeros((3, n), np.float32)
     frac[2] = f

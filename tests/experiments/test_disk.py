@@ -12,7 +12,8 @@ from galsph.potentials import GalacticPotential
 
 
 def tiny_ics(n=1500, two_phase=False, seed=4):
-    """A small disk on circular orbits of the axisymmetric potential (not settled)."""
+    """A small disk on circular orbits of the axisymmetric potential (not settled), recorded as
+    made in the thesis's potential (`potential` "{}", as `galsph ics --from-phantom` writes)."""
     rng = np.random.default_rng(seed)
     r = np.sqrt(rng.uniform(49, 64, n))
     phi = rng.uniform(0, 2 * np.pi, n)
@@ -25,7 +26,7 @@ def tiny_ics(n=1500, two_phase=False, seed=4):
         data["temperature"] = np.where(rng.random(n) < 0.5, 100.0, 1e4)
         data["phase"] = (data["temperature"] == 100.0).astype(np.int8)
     return xr.Dataset({k: ("particle", v) for k, v in data.items()},
-                      coords={"particle": np.arange(n)}, attrs={"time": 0.0})
+                      coords={"particle": np.arange(n)}, attrs={"time": 0.0, "potential": "{}"})
 
 
 def test_snapshots_and_log(tmp_path):
@@ -79,6 +80,20 @@ def test_bad_input_writes_nothing(tmp_path, kwargs, match):
         run_disk(tiny_ics(200), tmp_path / "out", t_end=4.0,
                  **{"snapshot_every": 2.0, **kwargs})
     assert not (tmp_path / "out").exists()
+
+
+def test_initial_conditions_must_say_their_potential(tmp_path):
+    """No potential is assumed for initial conditions that do not record theirs."""
+    ics = tiny_ics(200)
+    del ics.attrs["potential"]
+    with pytest.raises(InputError, match="does not record the potential"):
+        run_disk(ics, tmp_path / "out", t_end=4.0, snapshot_every=2.0, temperature=50.0)
+    assert not (tmp_path / "out").exists()
+    # given explicitly, it runs, and every snapshot records it
+    spiral_off = {"spiral": False}
+    path = run_disk(ics, tmp_path / "out", t_end=2.0, snapshot_every=2.0, temperature=50.0,
+                    potential_options=spiral_off)[-1]
+    assert yaml.safe_load(read_dataset(path).attrs["config"])["potential"] == spiral_off
 
 
 @pytest.mark.parametrize("options", [{}, {"gravitational_constant": units.G}],

@@ -190,7 +190,7 @@ def test_disk_mass_factor_needs_no_new_run(tmp_path):
     for factor in (1.0, 10.0):
         ics = xr.Dataset({**{k: ("particle", v) for k, v in base.items()},
                           "mass": ("particle", np.full(n, factor * 1e8 / n))},
-                         coords={"particle": np.arange(n)}, attrs={"time": 0.0})
+                         coords={"particle": np.arange(n)}, attrs={"time": 0.0, "potential": "{}"})
         paths = run_disk(ics, tmp_path / str(factor), t_end=2.0, snapshot_every=2.0,
                          temperature=50.0)
         out[factor] = xr.open_dataset(paths[-1]).load()
@@ -218,7 +218,7 @@ def test_disk_mass_factor_is_refused_on_a_self_gravitating_run(tmp_path):
                       "z": ("particle", rng.normal(scale=0.1, size=n)),
                       "vx": ("particle", vc * np.sin(phi)), "vy": ("particle", -vc * np.cos(phi)),
                       "vz": ("particle", np.zeros(n)), "mass": ("particle", np.full(n, 2.5e5))},
-                     coords={"particle": np.arange(n)}, attrs={"time": 0.0})
+                     coords={"particle": np.arange(n)}, attrs={"time": 0.0, "potential": "{}"})
     run_disk(ics, tmp_path / "run", t_end=2.0, snapshot_every=2.0, temperature=1e4,
              gravitational_constant=units.G)
     assert float(post_process(tmp_path / "run", 1.0, 1.0)["disk_mass_factor"]) == 1.0

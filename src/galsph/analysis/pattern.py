@@ -93,27 +93,39 @@ def lz(x, y, vx, vy):
     return -(np.asarray(x) * np.asarray(vy) - np.asarray(y) * np.asarray(vx))
 
 
-def snapshot_potential(ds):
-    """The GalacticPotential a disk snapshot was run in (its `config` attribute, YAML, as
-    `galsph disk` writes it; the thesis potential if the snapshot does not say)."""
+def snapshot_potential(ds, name="snapshot"):
+    """The GalacticPotential a disk dataset was made in: its `potential` attribute (YAML, as
+    `galsph settle` and `galsph ics` write it) or the `potential` of its `config` attribute
+    (as `galsph disk` writes it into every snapshot); an empty mapping means the thesis's.  A
+    dataset that records neither is an InputError (its message starting with `name`): no
+    potential is assumed for it."""
     import yaml
 
     from ..errors import InputError
     from ..potentials import GalacticPotential
 
-    try:
-        config = yaml.safe_load(ds.attrs.get("config", "")) or {}
-    except yaml.YAMLError:
-        raise InputError("snapshot: its `config` attribute is not YAML") from None
-    if not isinstance(config, dict):
-        raise InputError("snapshot: its `config` attribute is not a YAML mapping")
-    options = config.get("potential") or {}
-    if not isinstance(options, dict):
-        raise InputError("snapshot: the `potential` of its `config` is not a mapping")
+    def mapping(text, what):
+        try:
+            value = yaml.safe_load(text)
+        except yaml.YAMLError:
+            raise InputError(f"{name}: its {what} is not YAML") from None
+        if not isinstance(value, dict) and value is not None:
+            raise InputError(f"{name}: its {what} is not a YAML mapping")
+        return value
+
+    options = mapping(ds.attrs.get("potential", ""), "`potential` attribute")
+    if options is None:
+        config = mapping(ds.attrs.get("config", ""), "`config` attribute") or {}
+        options = config.get("potential")
+        if options is not None and not isinstance(options, dict):
+            raise InputError(f"{name}: the `potential` of its `config` is not a mapping")
+    if options is None:
+        raise InputError(f"{name}: it does not record the potential it was run in (no "
+                         "`potential` attribute, no `potential` in its `config`)")
     try:
         return GalacticPotential(**options)
     except (TypeError, ValueError) as exc:
-        raise InputError(f"snapshot potential: {exc}") from None
+        raise InputError(f"{name}: its potential: {exc}") from None
 
 
 def snapshot_time(ds):

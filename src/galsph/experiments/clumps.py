@@ -47,9 +47,9 @@ Choices (the thesis leaves them open, or says them in passing)
   potential, places the arms: the shock lies upstream of the potential minimum, and the
   potential's trough half (the definition used before) called all 20 clouds of the 50 K arm
   section interarm. One cloud adds little to the N-fold mode of a whole ring, so a dense
-  interarm cloud stays interarm. N comes from the snapshot's potential
-  (`pattern.snapshot_potential`: its `config` YAML, else the thesis potential); without a
-  spiral every clump is interarm (False).
+  interarm cloud stays interarm. N comes from the potential the snapshot records
+  (`pattern.snapshot_potential`, an InputError if it records none); without a spiral every
+  clump is interarm (False).
 """
 import math
 from pathlib import Path

@@ -22,6 +22,7 @@ import numpy as np
 import yaml
 
 from .. import units
+from ..analysis.pattern import snapshot_potential
 from ..errors import InputError
 from ..io import (Checkpointer, atomic_write, provenance, read_dataset, require,
                   remove_stale_temporaries, run_lock, snapshot_dataset, write_dataset)
@@ -110,9 +111,8 @@ def temperatures(ics, temperature, two_phase):
     return t
 
 
-# what setup_disk reads from initial conditions (galsph ics output); `galsph disk` also needs
-# the `potential` attribute, the one they were settled in (`run_disk` alone falls back to the
-# thesis's potential without it)
+# what setup_disk reads from initial conditions (galsph ics output); `galsph disk` and
+# `run_disk` also need the `potential` attribute, the one they were settled in
 ICS_KIND = "disk initial conditions (galsph ics)"
 ICS_VARIABLES = ("particle", "x", "y", "z", "vx", "vy", "vz", "mass")
 
@@ -223,7 +223,8 @@ def run_disk(ics, out_dir, t_end, snapshot_every=10.0, temperature=None, two_pha
     every `snapshot_every` Myr into `out_dir`.
 
     `ics` is a Dataset or the path of one; the potential is the one stored with it (its
-    `potential` attribute, as written by `galsph ics`) unless `potential_options` are given.  Writes `snapshot_<t>Myr.nc` (variables of the
+    `potential` attribute, as written by `galsph ics`; an InputError if it has none) unless
+    `potential_options` are given.  Writes `snapshot_<t>Myr.nc` (variables of the
     snapshot schema plus `temperature` and `phase`, in DISK_UNITS), `run_log.csv`
     (one row per snapshot: wall time per Myr, evaluations, time spent in each pass since the
     start or resume, timestep-bin histogram, neighbour statistics, total L_z, and the
@@ -262,7 +263,7 @@ def run_disk(ics, out_dir, t_end, snapshot_every=10.0, temperature=None, two_pha
     if missing:
         raise InputError(f"the initial conditions lack {', '.join(missing)}")
     if potential_options is None:  # the potential the initial conditions were settled in
-        potential_options = yaml.safe_load(ics_ds.attrs.get("potential", "")) or {}
+        potential_options = snapshot_potential(ics_ds, "the initial conditions").parameters()
     try:
         pot = GalacticPotential(**potential_options)
     except (TypeError, ValueError) as exc:

@@ -20,6 +20,7 @@ import numpy as np
 import xarray as xr
 import yaml
 
+from ..analysis.pattern import snapshot_potential
 from ..errors import InputError
 from ..ics.disk import add_dispersion, gaussian_heights, smoothing_lengths, two_phase_split
 from ..io import describe_dataset, provenance
@@ -68,6 +69,7 @@ def check_settled(settled):
         raise InputError("the settled dataset has fewer than two particles")
     if np.any(np.hypot(settled["vx"].values, settled["vy"].values) == 0):
         raise InputError("the settled dataset has particles at rest")
+    snapshot_potential(settled, "the settled dataset")  # it must say what it was settled in
 
 
 def make_disk_ics(settled, seed=1, temperature=None, two_phase=False,
@@ -133,7 +135,8 @@ def make_disk_ics(settled, seed=1, temperature=None, two_phase=False,
              "two_phase": int(bool(two_phase)), "disk_mass": float(disk_mass),
              "disk_mass_units": "Msun", "scale_height": float(scale_height),
              "scale_height_units": "kpc", "dispersion": float(dispersion), "hfact": float(hfact),
-             "potential": settled.attrs.get("potential", ""),
+             "potential": yaml.safe_dump(snapshot_potential(settled).parameters(),
+                                         sort_keys=True),
              "settled_t_settle": float(settled.attrs.get("t_settle", float("nan"))),
              "settled_seed": int(settled.attrs.get("seed", -1))}
     attrs.update(provenance(config))

@@ -25,11 +25,12 @@ import pandas as pd
 import xarray as xr
 import yaml
 
+from ..analysis.pattern import snapshot_potential
 from ..errors import InputError, SimulationError
 from ..export import DENSITY_TO_CODE, read_snapshot
 from ..io import atomic_write, csv_header
 from ..ics.split import split_particles
-from .disk import run_disk, snapshot_path
+from .disk import run_disk
 
 log = logging.getLogger(__name__)
 
@@ -127,9 +128,10 @@ def zoom_ics(coarse_t0, final, centre, size, factor, buffer, frame="snapshot"):
                      for name, values in data.items()},
                     coords={"particle": ("particle", particle, coarse_t0.particle.attrs)})
     ds = ds.sortby("particle")
+    run_config(coarse_t0, "--start")  # a disk run's snapshot
     ds.attrs.update({"time": float(coarse_t0.attrs["time"]),
-                     "potential": yaml.safe_dump(run_config(coarse_t0, "--start")
-                                                 .get("potential", {}), sort_keys=True)})
+                     "potential": yaml.safe_dump(snapshot_potential(coarse_t0, "--start")
+                                                 .parameters(), sort_keys=True)})
     return ds, int(split.sum())
 
 
@@ -207,7 +209,9 @@ def zoom(run_dir, time, start, centre, size, factor, out_dir, buffer=None, snaps
     two_phase = bool(config.get("two_phase"))
     paths = run_disk(ics, out_dir, time, snapshot_every=every,
                      temperature=None if two_phase else config["temperature_k"],
-                     two_phase=two_phase, potential_options=config.get("potential", {}),
+                     two_phase=two_phase,
+                     potential_options=snapshot_potential(final, f"--run-dir {run_dir}")
+                     .parameters(),
                      threads=threads, progress=progress, checkpoint_every=checkpoint_every,
                      carry=ZOOM_VARIABLES, zoom=spec, **sph)
     with xr.open_dataset(paths[-1]) as snap:

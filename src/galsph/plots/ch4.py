@@ -256,7 +256,7 @@ def _times_note(snaps, thesis_times):
 def _pattern_xy(snap):
     from ..analysis.pattern import pattern_positions, snapshot_potential
 
-    return pattern_positions(snap.ds, snapshot_potential(snap.ds).spiral)
+    return pattern_positions(snap.ds, snapshot_potential(snap.ds, str(snap.path)).spiral)
 
 
 def render(snap, extent, cells=MAP_CELLS, select=None):
@@ -612,7 +612,7 @@ def _arm_sector(snap, half_width_deg=None):
     7.5 kpc to three quarters after it (one arm and the interarm gas behind it)."""
     from ..analysis.pattern import minimum_flow_azimuths, snapshot_potential
 
-    sp = snapshot_potential(snap.ds).spiral
+    sp = snapshot_potential(snap.ds, str(snap.path)).spiral
     minima = np.degrees(minimum_flow_azimuths(sp, np.asarray(7.5)))
     w = 360.0 / sp.n_arms
     t0 = float(minima[0])
@@ -685,7 +685,7 @@ def _track_ids(first, n=10, r_range=(6.8, 7.8)):
 def snapshot_arms(snap):
     from ..analysis.pattern import snapshot_potential
 
-    return snapshot_potential(snap.ds).spiral.n_arms
+    return snapshot_potential(snap.ds, str(snap.path)).spiral.n_arms
 
 
 def _lz_track_figure(track, out, thesis, caption, title):
@@ -708,11 +708,10 @@ def fig4_10(settled, out, t_end=120.0, every=1.0, n=10):
     """Fig 4.10: L_z against time of 10 test particles (no pressure) at one azimuth."""
     from ..analysis.angular_momentum import same_azimuth_sample, test_particle_tracks
 
-    import yaml
+    from ..analysis.pattern import minimum_flow_azimuths, snapshot_potential
 
-    pot = GalacticPotential(**(yaml.safe_load(settled.attrs.get("potential", "")) or {}))
+    pot = snapshot_potential(settled)
     x, y = settled["x"].values, settled["y"].values
-    from ..analysis.pattern import minimum_flow_azimuths
 
     tmin = float(minimum_flow_azimuths(pot.spiral, np.asarray(7.5))[0])
     theta0 = (tmin + 0.5 * 2 * np.pi / pot.spiral.n_arms) % (2 * np.pi)
@@ -949,7 +948,7 @@ def fig4_22(snaps, out, t_pick=100.0, span=(40.0, 120.0)):
     ids, pick = _clump_track_ids(snaps, t_pick)
     inside = [s for s in snaps if span[0] - 1e-6 <= s.time <= span[1] + 1e-6] or snaps
     track = tracks([s.ds for s in inside], ids)
-    sp = snapshot_potential(pick.ds).spiral
+    sp = snapshot_potential(pick.ds, str(pick.path)).spiral
     _, m = ring_measures(pick.ds)
     plt = _plt()
     fig, axes = plt.subplots(2, 1, figsize=(7, 9), layout="constrained")
@@ -1014,7 +1013,7 @@ def fig4_12(snaps, out, t_pick=100.0, span=(40.0, 120.0)):
     k2 = k1 + int(np.argmax(after))  # highest L_z, then it loses L_z along the arm
     k3 = k2 + int(np.argmin(lzv[k2:]))  # lowest L_z after it: leaving the arm
     k_mid = (k1 + k3) // 2
-    sp = snapshot_potential(pick.ds).spiral
+    sp = snapshot_potential(pick.ds, str(pick.path)).spiral
     plt = _plt()
     fig, axes = plt.subplots(1, 2, figsize=(11, 5), gridspec_kw={"width_ratios": [1.2, 1]},
                              layout="constrained")
@@ -1067,7 +1066,7 @@ def fig4_7(snaps, out, thesis_times=(None,)):
     from ..analysis.pattern import flow_azimuth, snapshot_potential
 
     s = snaps[0]
-    pot = snapshot_potential(s.ds)
+    pot = snapshot_potential(s.ds, str(s.path))
     sp = pot.spiral
     x, y = _pattern_xy(s)
     r = np.hypot(x, y)
@@ -1324,7 +1323,7 @@ def fig7_3(snaps, out, thesis_times=(None, None)):
     size, factor = float(spec["size_kpc"]), int(spec["factor"])
     cx, cy = (float(c) for c in spec["centre_kpc"])
     if spec.get("frame", "snapshot") == "snapshot":  # the maps are drawn in the pattern frame
-        spiral = snapshot_potential(fine.ds).spiral
+        spiral = snapshot_potential(fine.ds, str(fine.path)).spiral
         if spiral is not None:
             cx, cy = (float(v) for v in to_pattern_frame(cx, cy, fine.time,
                                                          pattern_omega(spiral)))

@@ -238,7 +238,7 @@ def main(argv=None):
         cat = lv.check_catalogue(read_input("--catalogue", args.catalogue, "clumps",
                                             CATALOGUE_VARIABLES))
         snap = read_snapshot("--snapshot", args.snapshot, SNAPSHOT_VARIABLES)
-        potential = snapshot_potential(snap)
+        potential = snapshot_potential(snap, f"--snapshot {args.snapshot}")
         survey = None
         if args.survey:
             survey = lv.read_survey(args.survey, args.survey_l, args.survey_v)
