@@ -7,7 +7,10 @@ logarithmic four-armed pattern (pitch angle 15 degrees) turning at 20 km/s/kpc. 
 density is rho0 (0.01 Msun pc^-3, the thesis's mean, Section 4.5) times a fixed lognormal clump
 factor times 1 + `contrast` exp(-d^2 / 2 w^2), d the phase distance to the nearest arm; its
 height is a fixed normal deviate times `sigma_z`; h = 1.2 (m / rho)^(1/3).  The files follow the
-disk snapshot schema (`galsph disk`) so that `galsph h2` reads them as it reads a run.
+disk snapshot schema (`galsph disk`) so that `galsph h2` reads them as it reads a run.  They
+record the thesis's potential (`potential: {}` in their config) as the one they stand in for:
+its four arms and pitch angle, and its pattern speed to 2% (19.6 km/s/kpc); no force of it
+moves the particles, and the arms' azimuth is not tied to its r0.
 """
 from pathlib import Path
 
@@ -54,7 +57,7 @@ def synthetic_frame(n, t_myr, seed=1, temperature=50.0, disk_mass=5e8, rho0=0.01
                      for k, (v, u) in spec.items()},
                     coords={"particle": ("particle", np.arange(n), {"units": "1"})})
     config = {"experiment": "synthetic-disk", "n": n, "seed": seed, "temperature": temperature,
-              "two_phase": two_phase, "contrast": contrast}
+              "two_phase": two_phase, "contrast": contrast, "potential": {}}
     ds.attrs.update({"time": float(t_myr), "time_units": "Myr", "experiment": "synthetic-disk",
                      "config": yaml.safe_dump(config)})
     return ds
