@@ -1313,9 +1313,9 @@ def _run_clumps(args):
     _set_threads(p, args.threads)
 
     from galsph.errors import InputError
-    from galsph.experiments.clumps import (catalogue_table, cloud_catalogue, h2_time_index,
-                                           read_h2, read_snapshot)
+    from galsph.experiments.clumps import catalogue_table, cloud_catalogue, read_h2, read_snapshot
     from galsph.experiments.disk import snapshot_path
+    from galsph.experiments.h2 import h2_time_index
     from galsph.io import write_csv, write_dataset
 
     h2 = _read_input(p, "--h2", args.h2, read_h2)

@@ -13,3 +13,10 @@ class InputError(ValueError):
 
 class SimulationError(RuntimeError):
     """A run cannot continue; the message names the simulation time and the particle id."""
+
+
+def check(name, value, ok, why):
+    """Raise InputError("name=value: why") unless `ok`: the parameter checks of the stage
+    functions (settle, ics, shock tubes)."""
+    if not ok:
+        raise InputError(f"{name}={value!r}: {why}")

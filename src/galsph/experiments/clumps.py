@@ -64,6 +64,7 @@ from ..analysis.pattern import snapshot_potential
 from ..errors import InputError
 from ..io import (DATASET_KINDS, as_dataset, provenance, read_dataset,
                   refuse_other_products, require)
+from .h2 import TIME_ATOL, h2_time_index
 
 METHODS = ("cf1", "cf2")
 DEFAULT_THRESHOLD = {"cf1": 100.0, "cf2": 1e-3}
@@ -72,7 +73,6 @@ ALPHA_RADIUS = {"cf1": "r_34_pc", "cf2": "r_eff_pc"}
 ARM_RING_HALF_WIDTH = 0.1  # kpc: the ring of the arm flag, 200 pc wide as Fig 6.5's
 ARM_DEFINITION = ("the N-fold Fourier component (N arms) of the gas mass on the clump "
                   "centre's ring (+- 100 pc) positive at its azimuth")
-TIME_ATOL = 1e-6  # Myr
 # what cloud_catalogue reads: from the H2 dataset, and from the disk snapshot
 H2_KIND = "an H2 post-processing result (galsph h2)"
 H2_VARIABLES = ("h2_fraction", "time", "particle")
@@ -102,16 +102,6 @@ def read_snapshot(snapshot, what="snapshot"):
     require(ds, what, SNAPSHOT_KIND, SNAPSHOT_VARIABLES, SNAPSHOT_ATTRS)
     refuse_other_products(ds, what)
     return ds
-
-
-def h2_time_index(h2, t_myr):
-    """Index of t (Myr) in the H2 dataset's `time`; InputError if absent."""
-    times = np.asarray(h2["time"].values, dtype=float)
-    k = np.flatnonzero(np.isclose(times, t_myr, rtol=0.0, atol=TIME_ATOL))
-    if k.size == 0:
-        have = f"{times.min():g}-{times.max():g} Myr" if times.size else "none"
-        raise InputError(f"time {t_myr:g} Myr is not in the H2 dataset (it has {have})")
-    return int(k[0])
 
 
 def grid_of(extent, cell_pc):

@@ -21,7 +21,7 @@ import xarray as xr
 import yaml
 
 from ..analysis.pattern import snapshot_potential
-from ..errors import InputError
+from ..errors import InputError, check
 from ..ics.disk import add_dispersion, gaussian_heights, smoothing_lengths, two_phase_split
 from ..io import describe_dataset, provenance
 from ..units import MSUN_KPC3_IN_MSUN_PC3
@@ -38,15 +38,10 @@ RNG_STREAM = 1  # default_rng((seed, RNG_STREAM)): independent of the settle sta
 SETTLED_VARIABLES = ("x", "y", "vx", "vy")
 
 
-def _check(name, value, ok, why):
-    if not ok:
-        raise InputError(f"{name}={value!r}: {why}")
-
-
 def _positive(name, value, what):
     ok = (isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, bool)
           and math.isfinite(value) and value > 0)
-    _check(name, value, ok, f"must be a finite {what} > 0")
+    check(name, value, ok, f"must be a finite {what} > 0")
 
 
 def check_settled(settled):
@@ -85,8 +80,8 @@ def make_disk_ics(settled, seed=1, temperature=None, two_phase=False,
     run's potential and configuration, and provenance.
     """
     check_settled(settled)
-    _check("seed", seed, isinstance(seed, (int, np.integer)) and seed >= 0,
-           "must be an integer >= 0")
+    check("seed", seed, isinstance(seed, (int, np.integer)) and seed >= 0,
+          "must be an integer >= 0")
     if two_phase == (temperature is not None):
         raise InputError("give exactly one of a temperature and two_phase")
     if two_phase:
@@ -98,10 +93,10 @@ def make_disk_ics(settled, seed=1, temperature=None, two_phase=False,
         disk_mass = TWO_PHASE_DISK_MASS if two_phase else DISK_MASS
     _positive("disk_mass", disk_mass, "mass (Msun)")
     _positive("scale_height", scale_height, "length (kpc)")
-    _check("dispersion", dispersion, isinstance(dispersion, (int, float)) and
-           math.isfinite(dispersion) and dispersion >= 0, "must be a finite fraction >= 0")
+    check("dispersion", dispersion, isinstance(dispersion, (int, float)) and
+          math.isfinite(dispersion) and dispersion >= 0, "must be a finite fraction >= 0")
     _positive("hfact", hfact, "number")
-    _check("threads", threads, isinstance(threads, int) and threads >= 1, "must be >= 1")
+    check("threads", threads, isinstance(threads, int) and threads >= 1, "must be >= 1")
 
     n = settled.sizes["particle"]
     rng = np.random.default_rng((seed, RNG_STREAM))

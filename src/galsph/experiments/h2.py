@@ -43,6 +43,17 @@ PARCEL_COLUMNS = ("shock", "fixed")
 SHOCK_N0 = 1.0  # cm^-3, Section 5.1.1
 SHOCK_V0 = 15.0  # km/s
 FIXED_LENGTH_PC = 10.0
+TIME_ATOL = 1e-6  # Myr: two times within it are the same snapshot's
+
+
+def h2_time_index(h2, t_myr):
+    """Index of t (Myr) in an H2 dataset's `time` (to TIME_ATOL); InputError if absent."""
+    times = np.asarray(h2["time"].values, dtype=float)
+    k = np.flatnonzero(np.isclose(times, t_myr, rtol=0.0, atol=TIME_ATOL))
+    if k.size == 0:
+        have = f"{times.min():g}-{times.max():g} Myr" if times.size else "none"
+        raise InputError(f"time {t_myr:g} Myr is not in the H2 dataset (it has {have})")
+    return int(k[0])
 
 
 def snapshot_series(run_dir, flag="--run-dir"):

@@ -36,7 +36,7 @@ import numpy as np
 import xarray as xr
 import yaml
 
-from ..errors import InputError
+from ..errors import InputError, check
 from ..ics.disk import annulus_positions, circular_velocities
 from ..io import provenance
 from ..parallel import set_threads
@@ -60,11 +60,6 @@ def settle_potential(potential=None):
         raise InputError(f"potential: {exc}") from None
 
 
-def _check(name, value, ok, why):
-    if not ok:
-        raise InputError(f"{name}={value!r}: {why}")
-
-
 def _finite(value):
     return isinstance(value, (int, float, np.integer, np.floating)) and math.isfinite(value)
 
@@ -81,26 +76,26 @@ def run_settle(n, seed=1, t_settle=None, dt=DT, r_in=R_IN, r_out=R_OUT, potentia
     time 0 Myr, the parameters, the potential (YAML), the largest relative change of the Jacobi
     integral once the spiral is at full strength, and provenance.
     """
-    _check("n", n, isinstance(n, (int, np.integer)) and not isinstance(n, bool) and n >= 1,
-           "the number of particles must be an integer >= 1")
-    _check("seed", seed, isinstance(seed, (int, np.integer)) and seed >= 0,
-           "must be an integer >= 0")
-    _check("r_in", r_in, _finite(r_in) and r_in > 0, "must be a finite radius > 0 (kpc)")
-    _check("r_out", r_out, _finite(r_out) and r_out > r_in, "must be a finite radius > r_in")
-    _check("dt", dt, _finite(dt) and dt > 0, "must be a finite time step > 0 (Myr)")
+    check("n", n, isinstance(n, (int, np.integer)) and not isinstance(n, bool) and n >= 1,
+          "the number of particles must be an integer >= 1")
+    check("seed", seed, isinstance(seed, (int, np.integer)) and seed >= 0,
+          "must be an integer >= 0")
+    check("r_in", r_in, _finite(r_in) and r_in > 0, "must be a finite radius > 0 (kpc)")
+    check("r_out", r_out, _finite(r_out) and r_out > r_in, "must be a finite radius > r_in")
+    check("dt", dt, _finite(dt) and dt > 0, "must be a finite time step > 0 (Myr)")
     pot = settle_potential(potential)
     if pot.disk is None and pot.halo is None:
         raise InputError("potential: circular orbits need the disk or the halo switched on")
     if t_settle is None:
         t_settle = T_SETTLE
-    _check("t_settle", t_settle, _finite(t_settle) and t_settle >= 0,
-           "must be a finite time >= 0 (Myr)")
+    check("t_settle", t_settle, _finite(t_settle) and t_settle >= 0,
+          "must be a finite time >= 0 (Myr)")
     if spiral_ramp is None:
         spiral_ramp = float(t_settle)
-    _check("spiral_ramp", spiral_ramp, _finite(spiral_ramp) and 0 <= spiral_ramp <= t_settle,
-           "must be a time between 0 and t_settle (Myr)")
-    _check("switch_on", switch_on, switch_on in SWITCH_ON_LAWS,
-           f"must be one of {', '.join(SWITCH_ON_LAWS)}")
+    check("spiral_ramp", spiral_ramp, _finite(spiral_ramp) and 0 <= spiral_ramp <= t_settle,
+          "must be a time between 0 and t_settle (Myr)")
+    check("switch_on", switch_on, switch_on in SWITCH_ON_LAWS,
+          f"must be one of {', '.join(SWITCH_ON_LAWS)}")
     set_threads(threads)
 
     rng = np.random.default_rng((seed, RNG_STREAM))

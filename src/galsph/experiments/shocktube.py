@@ -35,7 +35,7 @@ import xarray as xr
 from ..analysis.penetration import crossed_fraction, penetrated_layers, penetration_distance
 from ..analysis.shocks import (isothermal_shock_speed, shock_state,  # noqa: F401 (re-exported)
                                sound_speed)
-from ..errors import InputError, SimulationError
+from ..errors import InputError, SimulationError, check
 from ..ics.lattice import LATTICES, colliding_flow_lattice
 from ..io import provenance, snapshot_dataset
 from ..parallel import set_threads
@@ -64,16 +64,11 @@ HISTORY_SAMPLES = 100
 PRESSURE_FREE_CS = 1e-6  # sound speed of a pressure-free run, in units of the nominal c_s = 1
 
 
-def _check(name, value, ok, why):
-    if not ok:
-        raise InputError(f"{name}={value!r}: {why}")
-
-
 def shocktube_parameters(scheme, eos, t_end, **sph_options):
     """SPHParameters for a shock tube; options left at None keep the thesis defaults (and the
     neighbour floor MIN_NEIGHBOURS)."""
-    _check("scheme", scheme, scheme in SCHEMES, f"unknown scheme, choose from {', '.join(SCHEMES)}")
-    _check("eos", eos, eos in EOS_KINDS, f"choose from {', '.join(EOS_KINDS)}")
+    check("scheme", scheme, scheme in SCHEMES, f"unknown scheme, choose from {', '.join(SCHEMES)}")
+    check("eos", eos, eos in EOS_KINDS, f"choose from {', '.join(EOS_KINDS)}")
     # numpy scalars (values read from a dataset) as plain Python numbers, for the YAML config
     options = {k: v.item() if isinstance(v, np.generic) else v for k, v in sph_options.items()
                if v is not None}
@@ -116,27 +111,27 @@ def setup_shocktube(scheme, lattice, eos, v0, resolution, t_end, half_length=HAL
     calibration of Section 2.4); velocities stay in units of the nominal c_s = 1.  The labels
     include the half-length used.
     """
-    _check("lattice", lattice, lattice in LATTICES, f"choose from {', '.join(LATTICES)}")
-    _check("v0", v0, isinstance(v0, (int, float)) and v0 > 0 and math.isfinite(v0),
-           "must be a positive number (units of c_s)")
-    _check("resolution", resolution, isinstance(resolution, (int, np.integer)) and resolution >= 2,
-           "particles per unit length must be an integer >= 2")
-    _check("t_end", t_end, isinstance(t_end, (int, float)) and t_end > 0, "must be positive")
-    _check("pressure_free", pressure_free, not pressure_free or eos == "isothermal",
-           "only an isothermal run can be made pressure-free")
+    check("lattice", lattice, lattice in LATTICES, f"choose from {', '.join(LATTICES)}")
+    check("v0", v0, isinstance(v0, (int, float)) and v0 > 0 and math.isfinite(v0),
+          "must be a positive number (units of c_s)")
+    check("resolution", resolution, isinstance(resolution, (int, np.integer)) and resolution >= 2,
+          "particles per unit length must be an integer >= 2")
+    check("t_end", t_end, isinstance(t_end, (int, float)) and t_end > 0, "must be positive")
+    check("pressure_free", pressure_free, not pressure_free or eos == "isothermal",
+          "only an isothermal run can be made pressure-free")
     params = shocktube_parameters(scheme, eos, t_end, **sph_options)
     if half_length == "auto":
         half_length = clear_half_length(eos, v0, resolution, t_end, params.gamma, params.hfact)
-    _check("half_length", half_length, isinstance(half_length, (int, float))
-           and half_length > BOUNDARY_LAYERS / resolution + 1.0,
-           "must be 'auto' or a number long enough for the boundary layers")
+    check("half_length", half_length, isinstance(half_length, (int, float))
+          and half_length > BOUNDARY_LAYERS / resolution + 1.0,
+          "must be 'auto' or a number long enough for the boundary layers")
     # Each stream must hold whole layers, at x = -/+(k + 1/2) d.  With an odd layer count one
     # layer starts on x = 0, the contact sits at x = -d/2 and the plane the layers are counted
     # at lies inside the compressed gas (Fig 2.7 at resolution 7 counted 13 layers so).
     layers = half_length * resolution
-    _check("half_length", half_length, abs(layers - round(layers)) < 1e-9,
-           f"half_length x resolution must be a whole number (each stream holds whole layers "
-           f"of spacing 1/{resolution}, none starting on x = 0)")
+    check("half_length", half_length, abs(layers - round(layers)) < 1e-9,
+          f"half_length x resolution must be a whole number (each stream holds whole layers "
+          f"of spacing 1/{resolution}, none starting on x = 0)")
     check_half_width(half_width, resolution, params.hfact)
     pos, labels = shocktube_lattice(lattice, resolution, half_length, half_width)
     stream, boundary = labels["stream"], labels["boundary"] == 1
@@ -160,15 +155,15 @@ def check_half_width(half_width, resolution, hfact):
     kernel: the engine needs 2 SLACK h < w (`Box.max_search_radius`), here with h = 2^(1/3)
     hfact d, since the outermost layers of the open x ends hold at most half a kernel's
     neighbours and their h grows by up to 2^(1/3) (by 1.09 at resolution 8)."""
-    _check("half_width", half_width, isinstance(half_width, (int, float)) and half_width > 0
-           and math.isfinite(half_width), "must be a positive number")
+    check("half_width", half_width, isinstance(half_width, (int, float)) and half_width > 0
+          and math.isfinite(half_width), "must be a positive number")
     cells = 2.0 * half_width * resolution
-    _check("half_width", half_width, abs(cells - round(cells)) < 1e-9,
-           f"2 x half_width x resolution must be a whole number (the box holds whole lattice "
-           f"cells of spacing 1/{resolution})")
+    check("half_width", half_width, abs(cells - round(cells)) < 1e-9,
+          f"2 x half_width x resolution must be a whole number (the box holds whole lattice "
+          f"cells of spacing 1/{resolution})")
     need = 2.0 ** (1.0 / 3.0) * 2.0 * SLACK * hfact / resolution
-    _check("half_width", half_width, half_width > need,
-           f"too narrow for the kernel at resolution {resolution}: must exceed {need:.3g}")
+    check("half_width", half_width, half_width > need,
+          f"too narrow for the kernel at resolution {resolution}: must exceed {need:.3g}")
 
 
 def shocktube_lattice(lattice, resolution, half_length, half_width=HALF_WIDTH):
@@ -224,9 +219,9 @@ def run_shocktube_history(scheme, lattice, eos, v0, resolution, t_end, samples=H
     is the state when the guard tripped and both datasets carry status="guard" with the
     guard's message and time (default "raise": the SimulationError propagates).
     """
-    _check("samples", samples, isinstance(samples, (int, np.integer)) and samples >= 1,
-           "must be an integer >= 1")
-    _check("on_guard", on_guard, on_guard in ("raise", "record"), "choose raise or record")
+    check("samples", samples, isinstance(samples, (int, np.integer)) and samples >= 1,
+          "must be an integer >= 1")
+    check("on_guard", on_guard, on_guard in ("raise", "record"), "choose raise or record")
     return _run(scheme, lattice, eos, v0, resolution, t_end, threads, progress, half_length,
                 None, 600.0, sph_options, samples, on_guard)
 

@@ -93,21 +93,14 @@ def load_parcel(path, flag="--parcels"):
     return read_input(flag, path, "h2-parcel", PARCEL_VARIABLES)
 
 
-def time_index(ds, t):
-    """Index of time t (Myr) in a dataset's `time`; InputError if absent."""
-    times = ds["time"].values
-    k = np.flatnonzero(np.isclose(times, t, atol=1e-6))
-    if k.size == 0:
-        raise InputError(f"no snapshot at t = {t} Myr (have {times.min():g}-{times.max():g})")
-    return int(k[0])
-
-
 def snapshot_with_h2(snapshot_path, h2, flag="--snapshots"):
     """The snapshot at `snapshot_path` in id order, with the H2 fraction `f` of its time from
     `h2`, rho in g cm^-3 (times the disk-mass factor) and mass in Msun (times the factor)."""
+    from ..experiments.h2 import h2_time_index
+
     snap = read_snapshot(flag, snapshot_path, SNAPSHOT_VARIABLES, ("time",)).sortby("particle")
     t = float(snap.attrs.get("time", np.nan))
-    k = time_index(h2, t)
+    k = h2_time_index(h2, t)
     if snap.sizes["particle"] != h2.sizes["particle"] or np.any(
             snap["particle"].values != h2["particle"].values):
         raise InputError(f"{snapshot_path}: its particles are not those of the H2 dataset")

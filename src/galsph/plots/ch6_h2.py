@@ -37,8 +37,7 @@ def fig6_4(frame, h2, out):
     n = frame["n"]
     total_now = float(np.sum(m * f) / np.sum(m))
     cold_now = float(np.sum(m[cold] * f[cold]) / np.sum(m[cold])) if cold.any() else np.nan
-    end = ch5.time_index(h2, t[-1])
-    f_end = h2["h2_fraction"].values[end].astype(float)
+    f_end = h2["h2_fraction"].values[-1].astype(float)  # at the last time, t[-1]
     mass_end = m  # masses do not change
     cold_end = float(np.sum(mass_end[cold] * f_end[cold]) / np.sum(mass_end[cold])) \
         if cold.any() else np.nan
