@@ -9,10 +9,12 @@ particles' h as softening and E_th = 3/2 m c_s^2), without forming anything, so 
 candidate is judged on its own.  Several accretion radii can be given: the group is then
 the gas within each of them.
 
-Usage: python formation_tests.py [--disk-mass 5e9] [--temperature 1e4] [--sink-density 30]
-           [--sink-radius 50 [100 ...]] [--candidates FILE] STATE.nc [...] > formation_tests.csv
+Usage: python formation_tests.py STATE.nc [...] [--disk-mass 5e9] [--temperature 1e4]
+           [--sink-density 30] [--sink-radius 50 [100 ...]] [--candidates FILE] > formation_tests.csv
+(the states first: --sink-radius takes every number after it)
 Writes one row per state and radius: the number of candidates (rho above the threshold), how
-many fail each test first ("converging": div v >= 0, "alpha": alpha = E_th/|E_grav| > 1/2,
+many fail each test first ("converging": div v >= 0, "bound": E_grav >= 0 (never, with
+positive masses), "alpha": alpha = E_th/|E_grav| > 1/2,
 "alpha+beta": alpha + beta > 1 with beta = E_rot/|E_grav|, "energy": E_kin + E_th + E_grav >= 0;
 "forms": none), how many fail the alpha test at all, and the smallest and median alpha, beta,
 e = (E_kin + E_th + E_grav)/|E_grav| and group size.  `--candidates` writes one row per
@@ -29,20 +31,15 @@ from galsph import units
 from galsph.experiments.disk import setup_disk, sink_density
 from galsph.io import read_dataset
 from galsph.potentials import GalacticPotential
-from galsph.sph.sinks import group_energies, within
+from galsph.sph.sinks import failed_energy_test, group_energies, within
 
 
-def first_failure(divv, alpha, beta, e):
-    """The first of the formation tests (in `sinks.forms_sink`'s order) that a group fails."""
+def first_failure(divv, energies):
+    """The first formation test a candidate fails, in the engine's order: "converging" (div v
+    must be < 0), then `sinks.failed_energy_test`'s; "forms" if it passes them all."""
     if not divv < 0.0:
         return "converging"
-    if not alpha <= 0.5:
-        return "alpha"
-    if not alpha + beta <= 1.0:
-        return "alpha+beta"
-    if not e < 0.0:
-        return "energy"
-    return "forms"
+    return failed_energy_test(*energies) or "forms"
 
 
 def candidates(path, disk_mass, temperature, threshold_cm3, radii_pc):
@@ -64,8 +61,8 @@ def candidates(path, disk_mass, temperature, threshold_cm3, radii_pc):
     for radius_pc in radii_pc:
         for i in dense[np.argsort(-sim.rho[dense], kind="stable")]:
             members = within(sim.x, sim.x[i], radius_pc * 1e-3, *sim.tree.arrays())
-            e_kin, e_th, e_rot, e_grav = group_energies(members, sim.x, sim.v, sim.mass, sim.h,
-                                                        u_th, g)
+            energies = group_energies(members, sim.x, sim.v, sim.mass, sim.h, u_th, g)
+            e_kin, e_th, e_rot, e_grav = energies
             alpha, beta = e_th / -e_grav, e_rot / -e_grav
             e = (e_kin + e_th + e_grav) / -e_grav
             rows.append({"state": str(path), "time_myr": float(ds.attrs.get("time", 0.0)),
@@ -73,7 +70,7 @@ def candidates(path, disk_mass, temperature, threshold_cm3, radii_pc):
                          "rho": sim.rho[i] * units.MSUN_KPC3_IN_MSUN_PC3, "divv": sim.divv[i],
                          "n_group": members.size, "group_mass": sim.mass[members].sum(),
                          "alpha": alpha, "beta": beta, "e": e,
-                         "fails": first_failure(sim.divv[i], alpha, beta, e)})
+                         "fails": first_failure(sim.divv[i], energies)})
     return rows, states
 
 
@@ -87,7 +84,7 @@ def summary(t, states):
         row = {"state": state, "time_myr": time_myr, "n_gas": n_gas, "radius_pc": radius,
                "candidates": len(c),
                **{f"first_{k}": int(first.get(k, 0))
-                  for k in ("converging", "alpha", "alpha+beta", "energy", "forms")}}
+                  for k in ("converging", "bound", "alpha", "alpha+beta", "energy", "forms")}}
         if len(c):
             row.update(fail_alpha=int((c["alpha"] > 0.5).sum()), rho_max=c["rho"].max(),
                        alpha_min=c["alpha"].min(), alpha_median=c["alpha"].median(),

@@ -6,7 +6,8 @@ import pytest
 from galsph.sph import Simulation, SPHParameters
 from galsph.sph.integrator import PER_PARTICLE
 from galsph.sph.neighbours import KDTree
-from galsph.sph.sinks import SINK_ARRAYS, Sinks, forms_sink, group_energies, within
+from galsph.sph.sinks import (SINK_ARRAYS, Sinks, failed_energy_test, forms_sink,
+                              group_energies, within)
 
 
 def totals(m, x, v, sinks):
@@ -53,6 +54,12 @@ def test_group_energies_of_a_pair_on_a_circular_orbit():
     assert not forms_sink(e_kin, 1.2, e_rot, e_grav)  # alpha = 0.6 > 1/2
     assert not forms_sink(1.8, 0.8, 1.8, e_grav)  # alpha + beta = 1.3 > 1
     assert not forms_sink(e_kin, e_th, e_rot, 0.0)
+    # the test each fails, by name (the first in BBP95's order)
+    assert failed_energy_test(e_kin, e_th, e_rot, e_grav) == ""
+    assert failed_energy_test(e_kin, 1.2, e_rot, e_grav) == "alpha"
+    assert failed_energy_test(1.8, 0.8, 1.8, e_grav) == "alpha+beta"
+    assert failed_energy_test(1.7, 0.4, 0.25, e_grav) == "energy"  # alpha, beta pass; E > 0
+    assert failed_energy_test(e_kin, e_th, e_rot, 0.0) == "bound"
 
 
 def test_the_group_of_a_candidate_is_every_particle_within_the_radius():

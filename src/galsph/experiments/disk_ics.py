@@ -45,7 +45,8 @@ def _positive(name, value, what):
 
 
 def check_settled(settled):
-    """Raise InputError unless `settled` is a settle-stage dataset usable for initial conditions."""
+    """The potential `settled` was settled in (`snapshot_potential`); InputError unless it is a
+    settle-stage dataset usable for initial conditions."""
     if not isinstance(settled, xr.Dataset):
         raise InputError(f"the settled dataset is a {type(settled).__name__}, not a Dataset")
     looks = f"it looks like {describe_dataset(settled)}"
@@ -64,7 +65,7 @@ def check_settled(settled):
         raise InputError("the settled dataset has fewer than two particles")
     if np.any(np.hypot(settled["vx"].values, settled["vy"].values) == 0):
         raise InputError("the settled dataset has particles at rest")
-    snapshot_potential(settled, "the settled dataset")  # it must say what it was settled in
+    return snapshot_potential(settled, "the settled dataset")
 
 
 def make_disk_ics(settled, seed=1, temperature=None, two_phase=False,
@@ -79,7 +80,7 @@ def make_disk_ics(settled, seed=1, temperature=None, two_phase=False,
     dimension `particle` (the settled ids); attributes time 0 Myr, the parameters, the settled
     run's potential and configuration, and provenance.
     """
-    check_settled(settled)
+    potential = check_settled(settled)
     check("seed", seed, isinstance(seed, (int, np.integer)) and seed >= 0,
           "must be an integer >= 0")
     if two_phase == (temperature is not None):
@@ -130,8 +131,7 @@ def make_disk_ics(settled, seed=1, temperature=None, two_phase=False,
              "two_phase": int(bool(two_phase)), "disk_mass": float(disk_mass),
              "disk_mass_units": "Msun", "scale_height": float(scale_height),
              "scale_height_units": "kpc", "dispersion": float(dispersion), "hfact": float(hfact),
-             "potential": yaml.safe_dump(snapshot_potential(settled).parameters(),
-                                         sort_keys=True),
+             "potential": yaml.safe_dump(potential.parameters(), sort_keys=True),
              "settled_t_settle": float(settled.attrs.get("t_settle", float("nan"))),
              "settled_seed": int(settled.attrs.get("seed", -1))}
     attrs.update(provenance(config))

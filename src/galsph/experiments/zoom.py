@@ -210,8 +210,6 @@ def zoom(run_dir, time, start, centre, size, factor, out_dir, buffer=None, snaps
     paths = run_disk(ics, out_dir, time, snapshot_every=every,
                      temperature=None if two_phase else config["temperature_k"],
                      two_phase=two_phase,
-                     potential_options=snapshot_potential(final, f"--run-dir {run_dir}")
-                     .parameters(),
                      threads=threads, progress=progress, checkpoint_every=checkpoint_every,
                      carry=ZOOM_VARIABLES, zoom=spec, **sph)
     with xr.open_dataset(paths[-1]) as snap:

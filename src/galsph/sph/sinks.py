@@ -183,13 +183,26 @@ def _merge(m, x, v, acc, rate, spin):
             (m[:, None] * rate).sum(0) / mt)
 
 
-def forms_sink(e_kin, e_th, e_rot, e_grav):
-    """BBP95's energy tests (criterion 4 of the module docstring) on a group's energies."""
+def failed_energy_test(e_kin, e_th, e_rot, e_grav):
+    """The first of BBP95's energy tests (criterion 4 of the module docstring) that a group with
+    these energies fails: "bound" (E_grav < 0), "alpha", "alpha+beta" or "energy"; "" if it
+    passes them all."""
     if not e_grav < 0.0:
-        return False
+        return "bound"
     alpha = e_th / -e_grav
     beta = e_rot / -e_grav
-    return alpha <= 0.5 and alpha + beta <= 1.0 and e_kin + e_th + e_grav < 0.0
+    if not alpha <= 0.5:
+        return "alpha"
+    if not alpha + beta <= 1.0:
+        return "alpha+beta"
+    if not e_kin + e_th + e_grav < 0.0:
+        return "energy"
+    return ""
+
+
+def forms_sink(e_kin, e_th, e_rot, e_grav):
+    """Whether a group with these energies passes BBP95's energy tests (`failed_energy_test`)."""
+    return failed_energy_test(e_kin, e_th, e_rot, e_grav) == ""
 
 
 class Sinks:
