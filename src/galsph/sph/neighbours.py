@@ -444,20 +444,26 @@ def leaf_slices(leaves, hfac, margin, depth, start, end, box_lo, box_hi, hmax, k
                                    signs, offsets, out, ids, stack)
                 counts[c + 1] = nout
                 if nout <= LEAF_SLICES:
-                    buffer[c, :nout] = out[:nout]
+                    for r in range(nout):
+                        buffer[c, r, 0] = out[r, 0]
+                        buffer[c, r, 1] = out[r, 1]
     slice_offsets = np.cumsum(counts)
     slices = np.empty((slice_offsets[nleaf], SLICE_COLS), dtype=np.int32)
     for c in prange(nleaf):
         nout = counts[c + 1]
         s0 = slice_offsets[c]
         if nout <= LEAF_SLICES:
-            slices[s0:s0 + nout] = buffer[c, :nout]
+            for r in range(nout):
+                slices[s0 + r, 0] = buffer[c, r, 0]
+                slices[s0 + r, 1] = buffer[c, r, 1]
         else:
             k = first_leaf + leaves[c]
             out, _ = collect_grow(box_lo[k], box_hi[k], 2.0 * hreach[k], True, image_radius,
                                   depth, start, end, box_lo, box_hi, hreach, kind, lo, hi, signs,
                                   offsets, nout)
-            slices[s0:s0 + nout] = out[:nout]
+            for r in range(nout):
+                slices[s0 + r, 0] = out[r, 0]
+                slices[s0 + r, 1] = out[r, 1]
     return slice_offsets, slices
 
 
