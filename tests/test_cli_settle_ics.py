@@ -42,6 +42,7 @@ def test_settle_and_ics_match_the_stage_functions(settled_file, tmp_path):
     expected = make_disk_ics(settled, seed=9, two_phase=True, disk_mass=2e9)
     xr.testing.assert_allclose(ics, expected)
     assert stable(ics.attrs) == stable(expected.attrs)
+    assert settled.attrs["potential_class"] == ics.attrs["potential_class"] == "GalacticPotential"
 
 
 def test_settle_potential_variant_and_switch_on(tmp_path):

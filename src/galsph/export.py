@@ -388,6 +388,7 @@ def ics_from_phantom(path, potential="{}", temperature=None):
              "time": t_myr, "time_units": "Myr", "n_particles": int(n),
              "two_phase": int(two_phase), "disk_mass": float(mass.sum()),
              "disk_mass_units": "Msun", "hfact": hfact,
+             "potential_class": "GalacticPotential",
              "potential": yaml.safe_dump(options, sort_keys=True),
              "source": f"Phantom dump {Path(path).name} ({str(p.get('file_identifier', ''))})"}
     attrs.update(provenance(config))

@@ -17,7 +17,8 @@ def test_the_recorded_potential_is_rebuilt():
     two_arms = GalacticPotential(n_arms=2, pitch_angle=20.0).parameters()
     settled = dataset(potential=yaml.safe_dump(two_arms))  # as galsph settle/ics write it
     snap = dataset(config=yaml.safe_dump({"experiment": "disk", "potential": two_arms}))
-    for ds in (settled, snap):
+    recorded = dataset(potential=yaml.safe_dump(two_arms), potential_class="GalacticPotential")
+    for ds in (settled, snap, recorded):
         assert snapshot_potential(ds).parameters() == two_arms
     # an empty mapping is the thesis's potential, said explicitly
     thesis = GalacticPotential().parameters()
@@ -35,6 +36,9 @@ def test_the_recorded_potential_is_rebuilt():
     ({"potential": "- 1\n- 2\n"}, "`potential` attribute is not a YAML mapping"),
     ({"config": "potential: 3\n"}, "`potential` of its `config` is not a mapping"),
     ({"potential": "n_arms: 0\n"}, "its potential: n_arms"),
+    ({"potential": "{}", "potential_class": "SinusoidalPotential"},
+     "made in a SinusoidalPotential, not the galactic potential"),
+    ({"potential": "{}", "potential_class": "none"}, "made in no potential"),
 ])
 def test_a_dataset_without_a_usable_potential_is_refused(attrs, match):
     with pytest.raises(InputError, match=match) as err:

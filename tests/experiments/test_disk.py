@@ -37,6 +37,7 @@ def test_snapshots_and_log(tmp_path):
     assert ds.x.attrs["units"] == "kpc" and ds.vx.attrs["units"] == "km s-1"
     assert ds.rho.attrs["units"] == "Msun pc-3" and ds.temperature.attrs["units"] == "K"
     assert np.all(ds.temperature.values == 50.0)
+    assert ds.attrs["potential_class"] == "GalacticPotential"
     r = np.hypot(ds.x.values, ds.y.values)
     assert 6.0 < r.min() and r.max() < 9.0  # gas stays on its orbits over 4 Myr
     # clockwise rotation: L_z < 0 and conserved to a percent over a short time without arms
@@ -88,6 +89,12 @@ def test_initial_conditions_must_say_their_potential(tmp_path):
     del ics.attrs["potential"]
     with pytest.raises(InputError, match="does not record the potential"):
         run_disk(ics, tmp_path / "out", t_end=4.0, snapshot_every=2.0, temperature=50.0)
+    assert not (tmp_path / "out").exists()
+    # nor are initial conditions made in another kind of potential run in the galactic one
+    made_elsewhere = ics.assign_attrs(potential="{}", potential_class="SinusoidalPotential")
+    with pytest.raises(InputError, match="made in a SinusoidalPotential, not the galactic"):
+        run_disk(made_elsewhere, tmp_path / "out", t_end=4.0, snapshot_every=2.0,
+                 temperature=50.0)
     assert not (tmp_path / "out").exists()
     # given explicitly, it runs, and every snapshot records it
     spiral_off = {"spiral": False}

@@ -97,12 +97,19 @@ def snapshot_potential(ds, name="snapshot"):
     """The GalacticPotential a disk dataset was made in: its `potential` attribute (YAML, as
     `galsph settle` and `galsph ics` write it) or the `potential` of its `config` attribute
     (as `galsph disk` writes it into every snapshot); an empty mapping means the thesis's.  A
-    dataset that records neither is an InputError (its message starting with `name`): no
-    potential is assumed for it."""
+    dataset that records neither, or whose `potential_class` names another potential, is an
+    InputError (its message starting with `name`): no potential is assumed for it.  (Datasets
+    written before `potential_class` was recorded are read by their parameters alone.)"""
     import yaml
 
     from ..errors import InputError
-    from ..potentials import GalacticPotential
+    from ..potentials import NO_POTENTIAL, potential_from
+
+    kind = ds.attrs.get("potential_class", "GalacticPotential")
+    if kind != "GalacticPotential":
+        made_in = "no potential" if kind == NO_POTENTIAL else f"a {kind}"
+        raise InputError(f"{name}: it was made in {made_in}, not the galactic potential of a "
+                         "disk run")
 
     def mapping(text, what):
         try:
@@ -123,8 +130,8 @@ def snapshot_potential(ds, name="snapshot"):
         raise InputError(f"{name}: it does not record the potential it was run in (no "
                          "`potential` attribute, no `potential` in its `config`)")
     try:
-        return GalacticPotential(**options)
-    except (TypeError, ValueError) as exc:
+        return potential_from("GalacticPotential", options)
+    except ValueError as exc:
         raise InputError(f"{name}: its potential: {exc}") from None
 
 

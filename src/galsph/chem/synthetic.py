@@ -59,6 +59,7 @@ def synthetic_frame(n, t_myr, seed=1, temperature=50.0, disk_mass=5e8, rho0=0.01
     config = {"experiment": "synthetic-disk", "n": n, "seed": seed, "temperature": temperature,
               "two_phase": two_phase, "contrast": contrast, "potential": {}}
     ds.attrs.update({"time": float(t_myr), "time_units": "Myr", "experiment": "synthetic-disk",
+                     "potential_class": "GalacticPotential",
                      "config": yaml.safe_dump(config)})
     return ds
 

@@ -49,6 +49,7 @@ from ..ics.clumps import lattice_in_box, nested_clumps, uniform_clumps
 from ..ics.fractals import THESIS_FRACTALS, fractal_particles
 from ..io import provenance, read_dataset, snapshot_dataset
 from ..parallel import set_threads
+from ..potentials.base import NO_POTENTIAL
 from ..potentials.sinusoid import SinusoidalPotential
 from ..sph import Box, Simulation, SPHParameters
 from ..sph.boundaries import PERIODIC
@@ -247,7 +248,7 @@ def run_scene(scene, n, seed, on_snapshot, threads=None, progress=False, alpha=N
     config = {"experiment": "chapter3", "scene": scene, "n": int(n), "seed": int(seed),
               "times": times, "settle_crossings": float(settle_crossings),
               "settle_segments": int(settle_segments), "sph": params.as_dict(),
-              "potential": potential.as_dict() if potential is not None else None}
+              "potential": potential.parameters() if potential is not None else None}
     attrs = {"experiment": "chapter3", "thesis_section": "3.2", "scene": scene,
              "test": spec["test"], "distribution": spec["distribution"], "mach": spec["mach"],
              "v0": spec["v0"], "theta": spec["theta"], "sound_speed": SOUND_SPEED,
@@ -255,9 +256,10 @@ def run_scene(scene, n, seed, on_snapshot, threads=None, progress=False, alpha=N
              "filling_thesis": spec["filling_thesis"], "box_kinds": ",".join(spec["kinds"]),
              "box_lo": list(spec["lo"]), "box_hi": list(spec["hi"]),
              "pressure_switch": int(spec["pressure_switch"]),
+             "potential_class": potential.class_name if potential is not None else NO_POTENTIAL,
              "external_pressure": params.external_pressure}
     if potential is not None:
-        attrs.update({f"potential_{k}": v for k, v in potential.as_dict().items()})
+        attrs.update({f"potential_{k}": v for k, v in potential.parameters().items()})
     for key, value in params.as_dict().items():
         if value is not None:
             attrs[f"sph_{key}"] = int(value) if isinstance(value, bool) else value

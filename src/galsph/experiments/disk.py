@@ -334,7 +334,8 @@ def _run_disk_locked(initial, config, prov, out_dir, times, temperature, two_pha
         left = np.isin(ics_ds["particle"].values, sim.id)  # all but the gas sinks have taken
         attrs = {"experiment": "disk", "thesis_section": "4.5", "n_particles": sim.n,
                  "temperature_k": -1.0 if two_phase else float(temperature),
-                 "two_phase": int(two_phase), "lz_total": angular_momentum_z(sim),
+                 "two_phase": int(two_phase), "potential_class": pot.class_name,
+                 "lz_total": angular_momentum_z(sim),
                  "neighbours_mean": stats["mean"], "neighbours_min": stats["min"],
                  "neighbours_max": stats["max"], **prov}
         extra = {"temperature": (temp[left], "K", "gas temperature (fixed, isothermal)"),

@@ -131,6 +131,7 @@ def make_disk_ics(settled, seed=1, temperature=None, two_phase=False,
              "two_phase": int(bool(two_phase)), "disk_mass": float(disk_mass),
              "disk_mass_units": "Msun", "scale_height": float(scale_height),
              "scale_height_units": "kpc", "dispersion": float(dispersion), "hfact": float(hfact),
+             "potential_class": potential.class_name,
              "potential": yaml.safe_dump(potential.parameters(), sort_keys=True),
              "settled_t_settle": float(settled.attrs.get("t_settle", float("nan"))),
              "settled_seed": int(settled.attrs.get("seed", -1))}

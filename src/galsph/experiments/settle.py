@@ -135,7 +135,8 @@ def run_settle(n, seed=1, t_settle=None, dt=DT, r_in=R_IN, r_out=R_OUT, potentia
              "t_settle": float(t_settle), "t_settle_units": "Myr",
              "spiral_ramp": float(spiral_ramp), "switch_on": switch_on, "dt": float(dt),
              "n_steps": int(nsteps), "r_in": float(r_in), "r_out": float(r_out),
-             "radius_units": "kpc", "potential": yaml.safe_dump(pot.parameters(), sort_keys=True),
+             "radius_units": "kpc", "potential_class": pot.class_name,
+             "potential": yaml.safe_dump(pot.parameters(), sort_keys=True),
              "jacobi_rel_change_max": drift, "wall_time_s": wall}
     try:
         attrs["corotation_radius_kpc"] = pot.corotation_radius()

@@ -39,6 +39,7 @@ from ..errors import InputError, SimulationError, check
 from ..ics.lattice import LATTICES, colliding_flow_lattice
 from ..io import provenance, snapshot_dataset
 from ..parallel import set_threads
+from ..potentials.base import NO_POTENTIAL
 from ..sph import Box, SCHEMES, Simulation, SPHParameters
 from ..sph.density import SLACK
 from ..sph.parameters import EOS_KINDS
@@ -348,6 +349,7 @@ def _run(scheme, lattice, eos, v0, resolution, t_end, threads, progress, half_le
              "resolution": int(resolution), "t_end": float(t_end),
              "half_length": half_length, "half_width": float(half_width),
              "boundary_layers": BOUNDARY_LAYERS, "pressure_free": int(pressure_free),
+             "potential_class": NO_POTENTIAL,
              "boundary_clear_until": float(clear), "sound_speed": cs0,
              "n_particles": sim.n, "n_evaluations": sim.n_evaluations,
              "particle_updates": sim.particle_updates, "wall_time_s": wall, "cpu_time_s": cpu,

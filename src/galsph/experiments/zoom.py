@@ -129,9 +129,10 @@ def zoom_ics(coarse_t0, final, centre, size, factor, buffer, frame="snapshot"):
                     coords={"particle": ("particle", particle, coarse_t0.particle.attrs)})
     ds = ds.sortby("particle")
     run_config(coarse_t0, "--start")  # a disk run's snapshot
+    potential = snapshot_potential(coarse_t0, "--start")
     ds.attrs.update({"time": float(coarse_t0.attrs["time"]),
-                     "potential": yaml.safe_dump(snapshot_potential(coarse_t0, "--start")
-                                                 .parameters(), sort_keys=True)})
+                     "potential_class": potential.class_name,
+                     "potential": yaml.safe_dump(potential.parameters(), sort_keys=True)})
     return ds, int(split.sum())
 
 

@@ -50,6 +50,7 @@ import numpy as np
 from numba import njit, prange
 
 from .. import units
+from .base import Potential
 
 # Thesis Section 4.3 defaults.
 DISK_DEFAULTS = {"v0": 220.0, "rc": 1.0, "q": 0.7}
@@ -280,8 +281,8 @@ def _points(x, y, z, t):
             np.ascontiguousarray(z).ravel(), t, shape)
 
 
-class _Potential:
-    """Common interface: `phi` and `acceleration` on arrays through the numba kernels.
+class _Potential(Potential):
+    """The galactic potentials' `phi` and `acceleration`, on arrays through the numba kernels.
 
     Subclasses set `_flags` (which of disk, halo, spiral) and the parameter arrays.
     """

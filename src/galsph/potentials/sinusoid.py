@@ -15,6 +15,8 @@ import math
 import numpy as np
 from numba import njit, prange
 
+from .base import Potential
+
 SINUSOID_DEFAULTS = {"amplitude": 100.0, "wavenumber": math.pi / 4.0, "offset": 2.0}
 
 
@@ -39,7 +41,7 @@ def _sinusoid_acc(x, y, amplitude, wavenumber, offset, cos_t, sin_t):
     return ax, ay
 
 
-class SinusoidalPotential:
+class SinusoidalPotential(Potential):
     """psi = A cos(k (x cos theta + y sin theta + B)) (thesis eq 3.1; theta in degrees).
 
     `phi(x, y, z, t)` and `acceleration(x, y, z, t)` take arrays (or scalars) of positions; the
@@ -90,6 +92,7 @@ class SinusoidalPotential:
         ax, ay = _sinusoid_acc(*self._args(x, y))
         return ax.reshape(shape), ay.reshape(shape), np.zeros(shape)
 
-    def as_dict(self):
+    def parameters(self):
+        """Keyword arguments of SinusoidalPotential that rebuild this potential."""
         return {"amplitude": self.amplitude, "wavenumber": self.wavenumber,
                 "offset": self.offset, "theta": self.theta}
