@@ -1,10 +1,12 @@
-"""sigma(r) of the shocked sp-uniform gas before and after removing each region's mean velocity
-gradient, and over the denser part of the shocked gas (issue 16).
+"""sigma(r) of the shocked gas of sinusoidal-potential runs (sp-uniform, sp-clumps0.1) before
+and after removing each region's mean velocity gradient, and over the denser part of the
+shocked gas (issue 16).
 Usage: gradient.py OUT_DIR RUN_DIR...
 
 For every run (a `galsph ch3-run` folder) at the scene's time, t = 0.3, and three selections:
   energy         the gas the energy rule calls shocked (the workflow's);
-  dense-half     the shocked gas at least as dense as the shocked gas's median density;
+  dense-half     the shocked gas at least as dense as the shocked gas's median density
+                 (`shocked_gas(..., "dense")`, `galsph dispersion --selection dense`);
   dense-quarter  the shocked gas at least as dense as its 75th percentile;
 the regions of `analysis.dispersion.dispersion_curve` (the same greedy densest-first centres,
 15 sizes 0.01-1, at most 50 regions of at least 10 particles), and in each region the
@@ -67,7 +69,8 @@ def measure(ds, selection, shocked):
                  >= MIN_PARTICLES]
         if found:
             raw, res, grad = np.array(found).T
-            rows.append({"n_particles": int(ds.attrs["n_particles"]), "selection": selection,
+            rows.append({"scene": ds.attrs["scene"], "n_particles": int(ds.attrs["n_particles"]),
+                         "selection": selection,
                          "n_selected": int(shocked.sum()), "size": r, "r_over_h": r / h,
                          "n_regions": len(found), "sigma_raw": raw.mean(),
                          "sigma_residual": res.mean(), "gradient_median": np.median(grad)})
@@ -79,7 +82,8 @@ def measure(ds, selection, shocked):
         lo_, hi_ = fit_range(r, s, h)
         a, e, n = fit_slope(r, s, lo_, hi_)
         b, f, k = fit_slope(r, s, lo_, BELOW_LAYERS)
-        fits.append({"n_particles": int(ds.attrs["n_particles"]), "selection": selection,
+        fits.append({"scene": ds.attrs["scene"], "n_particles": int(ds.attrs["n_particles"]),
+                     "selection": selection,
                      "n_selected": int(shocked.sum()), "sigma": name, "h_shocked": h,
                      "fit_lo": lo_, "fit_hi": hi_, "fit_points": n, "slope": a,
                      "fit_error": e, "slope_below_layers": b, "error_below_layers": f,
@@ -93,9 +97,8 @@ for run in map(Path, sys.argv[2:]):
     ini, ds = read_snapshot(run / "t0.000.nc"), read_snapshot(run / "t0.300.nc")
     energy, _ = shocked_gas(ini, ds)
     rho = ds.rho.values
-    selections = {"energy": energy}
-    for name, q in (("dense-half", 50), ("dense-quarter", 75)):
-        selections[name] = energy & (rho >= np.percentile(rho[energy], q))
+    selections = {"energy": energy, "dense-half": shocked_gas(ini, ds, "dense")[0],
+                  "dense-quarter": energy & (rho >= np.percentile(rho[energy], 75))}
     for selection, shocked in selections.items():
         curve, slopes = measure(ds, selection, shocked)
         curves.append(curve)

@@ -761,9 +761,10 @@ def _add_dispersion(subparsers):
                    help="regions per size at most (50)")
     p.add_argument("--min-particles", type=int, default=10, metavar="K",
                    help="shocked particles a region needs to count (10)")
-    p.add_argument("--selection", choices=["energy", "density"], default="energy",
-                   help="shocked gas: specific energy changed by >= TOL x v0^2/2 (default), or "
-                   "the thesis's literal rule, denser than the densest pre-shock gas")
+    p.add_argument("--selection", choices=["energy", "density", "dense"], default="energy",
+                   help="shocked gas: specific energy changed by >= TOL x v0^2/2 (default); "
+                   "the thesis's literal rule, denser than the densest pre-shock gas; or the "
+                   "denser half of the default's")
     p.add_argument("--tolerance", type=float, default=0.1, metavar="TOL",
                    help="energy change that marks gas as shocked, in units of v0^2/2 (0.1)")
     p.add_argument("--los-step", type=float, metavar="DEG",

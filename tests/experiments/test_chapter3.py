@@ -96,5 +96,10 @@ def test_shocked_gas_is_gas_whose_energy_changed():
     assert shocked.tolist() == [False, False, True, True, True] and np.isnan(thr)
     dense, thr = shocked_gas(initial, now, "density")
     assert thr == 1.5 and dense.tolist() == [False, False, True, True, False]
+    # the denser half of the shocked gas: at least its median density, 60
+    half, thr = shocked_gas(initial, now, "dense")
+    assert thr == 60.0 and half.tolist() == [False, False, True, True, False]
+    none, thr = shocked_gas(initial, initial, "dense")
+    assert not none.any() and np.isnan(thr)
     with pytest.raises(InputError, match="selection"):
         shocked_gas(initial, now, "velocity")

@@ -341,7 +341,7 @@ def thesis_particles(scene):
 
 
 SHOCK_TOLERANCE = 0.1
-SELECTIONS = ("energy", "density")
+SELECTIONS = ("energy", "density", "dense")
 # what measure_dispersion reads from every snapshot of a run (t = 0 included)
 SNAPSHOT_KIND = "a Chapter 3 snapshot (galsph ch3-run)"
 SNAPSHOT_VARIABLES = ("particle", "x", "y", "z", "vx", "vy", "vz", "mass", "rho", "h")
@@ -376,7 +376,11 @@ def shocked_gas(initial, ds, selection="energy", tolerance=SHOCK_TOLERANCE):
       energy   (default) shocked = |Delta E| >= tolerance x 1/2 v0^2;
       density  the thesis's literal rule: "only particles with densities greater than the
                maximum pre-shock density", the pre-shock gas being |Delta E| < tolerance x
-               1/2 v0^2 at the snapshot's time.
+               1/2 v0^2 at the snapshot's time;
+      dense    the denser half of the energy rule's gas: at least as dense as its median
+               density (the threshold).  A fixed fraction, so it does not depend on N; over
+               it the uniform gas of sp-uniform is flat below the distance between its two
+               dense layers (benchmarks/2026-12-25-ch3-uniform-sp).
     At our resolutions the density rule keeps almost nothing of the pressure-switch
     distributions (nested clumps, fractals: their densest pre-shock clumps are as dense as our
     barely resolved shocked layers), and only part of the clumpy shock-tube gas (shocked clump
@@ -391,6 +395,11 @@ def shocked_gas(initial, ds, selection="energy", tolerance=SHOCK_TOLERANCE):
     through = change >= tolerance
     if selection == "energy":
         return through, math.nan
+    if selection == "dense":
+        if not through.any():
+            return through, math.nan
+        threshold = float(np.median(ds.rho.values[through]))
+        return through & (ds.rho.values >= threshold), threshold
     if through.all():
         threshold = float(initial.rho.values.max())
     else:
@@ -429,7 +438,7 @@ def measure_dispersion(initial, snapshots, sizes, los_angles=(), max_regions=50,
     `initial` is the t = 0 snapshot; `shocked_gas(selection, tolerance)` says which gas
     counts. Columns:
     scene, seed, n_particles, time, component (x, y, z, los<phi>), size, sigma, sigma_sem,
-    n_regions, median_particles, n_shocked, selection, threshold (density rule), h_shocked (the
+    n_regions, median_particles, n_shocked, selection, threshold (density, dense), h_shocked (the
     median smoothing length of the shocked gas).
     """
     import pandas as pd
