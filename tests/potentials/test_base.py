@@ -42,3 +42,5 @@ def test_a_potential_must_give_phi_acceleration_and_parameters():
 
     with pytest.raises(TypeError, match="abstract"):
         Partial()
+    with pytest.raises(ValueError, match="unknown potential class 'Partial'"):
+        potential_from("Partial", {})

@@ -5,6 +5,7 @@ that rebuild it (`parameters`).  Datasets made in a potential carry its class na
 `potential_class` attribute and its parameters beside it, so that a reader rebuilds the same
 potential (`potential_from`) or refuses a dataset made in another kind.
 """
+import inspect
 from abc import ABC, abstractmethod
 
 # `potential_class` of a dataset made in no external potential (the shock tubes)
@@ -42,12 +43,13 @@ def _subclasses(cls):
 
 
 def potential_from(class_name, parameters):
-    """The potential a dataset records: its class (by name, any subclass of `Potential`) built
-    with its parameters.  Raises ValueError for a class that is not a potential or parameters
-    it does not take."""
+    """The potential a dataset records: its class (by name, any concrete subclass of
+    `Potential`) built with its parameters.  Raises ValueError for a class that is not a
+    potential or parameters it does not take."""
     from . import galactic, sinusoid  # noqa: F401  (every potential class is defined)
 
-    classes = {c.__name__: c for c in _subclasses(Potential) if not c.__name__.startswith("_")}
+    classes = {c.__name__: c for c in _subclasses(Potential)
+               if not c.__name__.startswith("_") and not inspect.isabstract(c)}
     if class_name not in classes:
         raise ValueError(f"unknown potential class {class_name!r}; known: "
                          f"{', '.join(sorted(classes))}")
