@@ -16,8 +16,9 @@ import pytest
 import xarray as xr
 import yaml
 
+from galsph.experiments.chapter3 import scene_potential
 from galsph.io import read_checkpoint, read_dataset, write_dataset
-from galsph.potentials import GalacticPotential, SinusoidalPotential, potential_from
+from galsph.potentials import GalacticPotential, SinusoidalPotential
 
 sys.path.insert(0, str(Path(__file__).parent / "experiments"))
 from test_disk import tiny_ics  # noqa: E402
@@ -246,10 +247,7 @@ def test_ch3_run_killed_resumes_identical(tmp_path):
     # each snapshot records its potential's class and parameters, which rebuild it
     attrs = read_dataset(tmp_path / "a" / names[0]).attrs
     assert attrs["potential_class"] == "SinusoidalPotential"
-    recorded = {k[len("potential_"):]: v for k, v in attrs.items()
-                if k.startswith("potential_") and k != "potential_class"}
-    assert potential_from(attrs["potential_class"], recorded).parameters() == \
-        SinusoidalPotential(theta=0.0).parameters()
+    assert scene_potential(attrs).parameters() == SinusoidalPotential(theta=0.0).parameters()
     for name in names:
         xr.testing.assert_equal(read_dataset(tmp_path / "a" / name),
                                 read_dataset(tmp_path / "b" / name))

@@ -6,8 +6,9 @@ import xarray as xr
 
 from galsph.errors import InputError
 from galsph.experiments.chapter3 import (OBLIQUE, SOUND_SPEED, TABLE_3_1, initial_particles,
-                                         scene_spec, settle, shocked_gas)
+                                         scene_potential, scene_spec, settle, shocked_gas)
 from galsph.ics.clumps import sphere_lattice
+from galsph.potentials import SinusoidalPotential
 from galsph.sph import Box, Simulation, SPHParameters
 
 
@@ -103,3 +104,14 @@ def test_shocked_gas_is_gas_whose_energy_changed():
     assert not none.any() and np.isnan(thr)
     with pytest.raises(InputError, match="selection"):
         shocked_gas(initial, now, "velocity")
+
+
+def test_a_scene_snapshot_names_its_potential():
+    """The potential of a Chapter 3 snapshot from its attributes: the class and parameters it
+    records, sinusoidal for a snapshot from before the class was recorded, none for a tube."""
+    oblique = SinusoidalPotential(amplitude=50.0, theta=30.0)
+    params = {f"potential_{k}": v for k, v in oblique.parameters().items()}
+    for attrs in ({"potential_class": "SinusoidalPotential", **params}, params):
+        assert scene_potential(attrs).parameters() == oblique.parameters()
+    assert scene_potential({"potential_class": "none"}) is None
+    assert scene_potential({}) is None

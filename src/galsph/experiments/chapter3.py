@@ -49,7 +49,7 @@ from ..ics.clumps import lattice_in_box, nested_clumps, uniform_clumps
 from ..ics.fractals import THESIS_FRACTALS, fractal_particles
 from ..io import provenance, read_dataset, snapshot_dataset
 from ..parallel import set_threads
-from ..potentials.base import NO_POTENTIAL
+from ..potentials.base import NO_POTENTIAL, potential_from
 from ..potentials.sinusoid import SinusoidalPotential
 from ..sph import Box, Simulation, SPHParameters
 from ..sph.boundaries import PERIODIC
@@ -354,13 +354,21 @@ def read_snapshot(path):
     return read_dataset(path, SNAPSHOT_KIND, SNAPSHOT_VARIABLES, SNAPSHOT_ATTRS)
 
 
+def scene_potential(attrs):
+    """The potential a Chapter 3 snapshot was run in, from its `potential_class` and
+    `potential_*` attributes (None for the shock tubes).  Snapshots written before
+    `potential_class` was recorded are sinusoidal where they carry `potential_*` attributes."""
+    params = {k[len("potential_"):]: v for k, v in attrs.items()
+              if k.startswith("potential_") and k != "potential_class"}
+    kind = attrs.get("potential_class", "SinusoidalPotential" if params else NO_POTENTIAL)
+    return None if kind == NO_POTENTIAL else potential_from(kind, params)
+
+
 def specific_energy(ds):
     """1/2 |v|^2 + psi(x) of every particle of a snapshot (psi = 0 for the shock tubes)."""
     e = 0.5 * (ds.vx.values ** 2 + ds.vy.values ** 2 + ds.vz.values ** 2)
-    if "potential_amplitude" in ds.attrs:
-        pot = SinusoidalPotential(ds.attrs["potential_amplitude"],
-                                  ds.attrs["potential_wavenumber"],
-                                  ds.attrs["potential_offset"], ds.attrs["potential_theta"])
+    pot = scene_potential(ds.attrs)
+    if pot is not None:
         e = e + pot.phi(ds.x.values, ds.y.values, ds.z.values)
     return e
 
