@@ -59,6 +59,28 @@ def test_every_output_carries_its_provenance(smoke_workflow):
     assert png.info["Source"].startswith("galsph ") and "fig4_16" in png.info["Comment"]
 
 
+def test_chapter3_measures_every_selection_and_table3_1_gives_each(smoke_workflow):
+    """Each Chapter 3 run is measured on every configured shocked-gas rule, at the same sizes;
+    the dense rule keeps the denser half of the energy rule's gas; Table 3.1 has a slope
+    column per rule."""
+    import pandas as pd
+
+    rules = ["energy", "dense", "density"]
+    tables = sorted((smoke_workflow / "results" / "ch3" / "dispersion").glob("*.csv"))
+    assert tables
+    for path in tables:
+        d = pd.read_csv(path, comment="#")
+        assert sorted(d.selection.unique()) == sorted(rules), path.name
+        for _, g in d.groupby(["time", "component"]):
+            sizes = {r: g[g.selection == r]["size"].tolist() for r in rules}
+            assert sizes["dense"] == sizes["energy"] == sizes["density"]
+            n = g.groupby("selection").n_shocked.first()
+            assert n["energy"] // 2 <= n["dense"] <= n["energy"] // 2 + 1
+    table = pd.read_csv(smoke_workflow / "results" / "tables" / "table3_1.csv", comment="#")
+    for rule in rules[1:]:
+        assert {f"alpha_{rule}", f"fit_lo_{rule}", f"fit_hi_{rule}"} <= set(table.columns)
+
+
 def test_nothing_is_left_to_do(smoke_workflow, tmp_path):
     assert _dry_run(smoke_workflow, tmp_path, _config()) == {}
 

@@ -761,10 +761,12 @@ def _add_dispersion(subparsers):
                    help="regions per size at most (50)")
     p.add_argument("--min-particles", type=int, default=10, metavar="K",
                    help="shocked particles a region needs to count (10)")
-    p.add_argument("--selection", choices=["energy", "density", "dense"], default="energy",
-                   help="shocked gas: specific energy changed by >= TOL x v0^2/2 (default); "
-                   "the thesis's literal rule, denser than the densest pre-shock gas; or the "
-                   "denser half of the default's")
+    p.add_argument("--selection", choices=["energy", "density", "dense"], nargs="+",
+                   default=["energy"], metavar="RULE",
+                   help="shocked gas, one or more of: energy (specific energy changed by >= "
+                   "TOL x v0^2/2; the default), density (the thesis's literal rule, denser than "
+                   "the densest pre-shock gas), dense (the denser half of the energy rule's); "
+                   "each gives its own rows (column selection)")
     p.add_argument("--tolerance", type=float, default=0.1, metavar="TOL",
                    help="energy change that marks gas as shocked, in units of v0^2/2 (0.1)")
     p.add_argument("--los-step", type=float, metavar="DEG",
@@ -808,6 +810,7 @@ def _run_dispersion(args):
     _set_threads(p, args.threads)
 
     import numpy as np
+    import pandas as pd
 
     from galsph.errors import InputError
     from galsph.experiments.chapter3 import measure_dispersion, read_snapshot
@@ -819,8 +822,10 @@ def _run_dispersion(args):
               else ())
     sizes = np.logspace(np.log10(args.size_min), np.log10(args.size_max), args.n_sizes)
     try:
-        table = measure_dispersion(initial, snapshots, sizes, angles, args.max_regions,
-                                   args.min_particles, args.selection, args.tolerance)
+        table = pd.concat([measure_dispersion(initial, snapshots, sizes, angles,
+                                              args.max_regions, args.min_particles, rule,
+                                              args.tolerance)
+                           for rule in dict.fromkeys(args.selection)], ignore_index=True)
     except InputError as err:
         p.error(str(err))
     write_csv(table, out)

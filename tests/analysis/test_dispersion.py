@@ -103,6 +103,32 @@ def test_fit_range_keeps_the_resolved_power_law():
             assert abs(fit_slope(r, sigma, 2 * h, 0.5)[0] - 0.45) > 0.05
 
 
+def test_fit_range_stops_below_a_step_steeper_than_r():
+    """A flat sigma that steps up by 2.5 over one size interval (a region reaching the
+    uniform slab's second layer, benchmarks/2026-12-25-ch3-uniform-sp) and levels off again:
+    the fit ends below the step and finds the flat part, where the plateau rule alone would
+    fit through the step."""
+    r = np.logspace(-2, 0, 15)
+    h = 0.01
+    sigma = np.where(r < 3 * h, r / (3 * h), 1.0) * np.where(r > 0.2, 2.5, 1.0)
+    sigma *= 1.0 + 0.01 * np.cos(7.0 * np.arange(r.size))  # a little noise on the flat parts
+    lo, hi = fit_range(r, sigma, h)
+    assert hi == pytest.approx(r[r <= 0.2][-1])
+    assert abs(fit_slope(r, sigma, lo, hi)[0]) < 0.05
+    lo_all, hi_all = fit_range(r, sigma, h, jump=np.inf)
+    assert hi_all > 0.2
+    assert fit_slope(r, sigma, lo_all, hi_all)[0] > 0.2
+
+
+@pytest.mark.parametrize("slope", [0.3, 0.95])
+def test_fit_range_keeps_a_power_law_shallower_than_r(slope):
+    """A resolved power law below r^1, however steep, is not cut by the step rule."""
+    r = np.logspace(-2, 0, 15)
+    h = 0.01
+    sigma = _kernel_power_plateau(r, h, slope, 0.3)
+    assert fit_range(r, sigma, h) == fit_range(r, sigma, h, jump=np.inf)
+
+
 def test_fit_range_of_a_flat_curve_resolves_no_slope():
     """sigma flat from 3 h on (uniform gas, Section 3.2.4): fewer than 3 sizes lie in the
     range, and no slope is fitted."""

@@ -32,7 +32,7 @@ def _table(scene, n, slope, h=0.01):
     t = ch3.scene_spec(scene)["t_measure"]
     return pd.DataFrame({"scene": scene, "seed": 1, "n_particles": n, "time": t,
                          "component": "x", "size": sizes, "sigma": 0.3 * sizes ** slope,
-                         "h_shocked": h})
+                         "selection": "energy", "h_shocked": h})
 
 
 def test_run_slope_fits_from_resolved_sizes_to_fit_max():
@@ -54,6 +54,24 @@ def test_convergence_chart_collects_slopes(tmp_path):
     local = frame[frame.kind == "local"]
     np.testing.assert_allclose(local.groupby("n_particles").slope.median(), [0.6, 0.5, 0.45])
     np.testing.assert_allclose(local.r_over_h, local["size"] / 0.01)
+
+
+def test_figures_read_the_energy_rule_and_the_table_each_rule(tmp_path):
+    """One dispersion table with a curve per shocked-gas rule: the figures' frame (and Table
+    3.1's alpha_ours) holds the energy rule's curve only, each other rule is read on its own."""
+    p, q = tmp_path / "d.csv", tmp_path / "e.csv"
+    pd.concat([_table("sp-clumps0.1", 10000, 0.5),
+               _table("sp-clumps0.1", 10000, 0.2).assign(selection="dense")]).to_csv(p, index=False)
+    _table("sp-clumps0.1", 20000, 0.4).to_csv(q, index=False)
+    fig, frame, _ = ch3.ch3_convergence([p, q])
+    np.testing.assert_allclose(frame[frame.kind == "fit"].sort_values("n_particles").slope,
+                               [0.5, 0.4])
+    keys = [("sp-clumps0.1", 1, 10000)]
+    for rule, slope in (("energy", 0.5), ("dense", 0.2)):
+        fits, _ = ch3._scene_slopes(ch3.load_dispersion([p], rule), "sp-clumps0.1", keys,
+                                    ch3.FIT_MIN_H, ch3.FIT_MAX)
+        assert [f[1] for f in fits] == [pytest.approx(slope)]
+    assert ch3.load_dispersion([p], "density").empty
 
 
 def test_convergence_chart_groups_seeds_by_the_n_asked_for(tmp_path):

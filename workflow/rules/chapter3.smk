@@ -1,7 +1,8 @@
 """Thesis Chapter 3: shocks of uniform, clumpy and fractal gas and their velocity dispersion.
 
 results/ch3/runs/<scene>_n<N>_s<seed>/t<time>.nc   snapshots of one run (galsph ch3-run)
-results/ch3/dispersion/<scene>_n<N>_s<seed>.csv    sigma against size (galsph dispersion)
+results/ch3/dispersion/<scene>_n<N>_s<seed>.csv    sigma against size (galsph dispersion),
+                                                   on each rule of dispersion.selections
 results/ch3/mass_loading/<distribution>.csv        semi-analytic sigma(r) over seeds (Section 3.2.6)
 results/figures/fig3_<k>.png|csv                   Figs 3.1-3.16
 results/tables/table3_1.csv                        Table 3.1, our slopes beside the thesis's
@@ -51,6 +52,7 @@ rule ch3_dispersion:
         "logs/ch3/dispersion/{run}.benchmark.tsv"
     params:
         d=CH3["dispersion"],
+        selections=" ".join(CH3["dispersion"]["selections"]),
         los=lambda wildcards: (f"--los-step {CH3['dispersion']['los_step']}"
                                if "oblique" in wildcards.run else ""),
     threads: CH3["threads"]
@@ -63,7 +65,7 @@ rule ch3_dispersion:
         "galsph dispersion --run-dir {input} --out {output} --size-min {params.d[size_min]}"
         " --size-max {params.d[size_max]} --n-sizes {params.d[n_sizes]}"
         " --max-regions {params.d[max_regions]} --min-particles {params.d[min_particles]}"
-        " {params.los} --threads {threads} > {log} 2>&1"
+        " --selection {params.selections} {params.los} --threads {threads} > {log} 2>&1"
 
 
 rule ch3_mass_loading:

@@ -307,6 +307,15 @@ properties:
           n_sizes: {type: integer, minimum: 2, default: 15}
           max_regions: {type: integer, minimum: 1, default: 50}
           min_particles: {type: integer, minimum: 2, default: 10}
+          selections:
+            description: >
+              shocked-gas rules measured (galsph dispersion --selection); the figures use
+              energy (so it must be one), Table 3.1 gives the slope on each
+            type: array
+            uniqueItems: true
+            contains: {const: energy}
+            items: {enum: [energy, dense, density]}
+            default: [energy, dense, density]
           los_step: {type: number, exclusiveMinimum: 0, maximum: 90, default: 10, description: "Fig 3.10 angle step (degrees)"}
           fit_min_h: {type: number, exclusiveMinimum: 0, default: 3.0, description: "slope fit from this many median h of the shocked gas (to where sigma levels off: analysis.dispersion.fit_range)"}
           fit_max: {type: number, exclusiveMinimum: 0, default: 0.5, description: slope fit up to this size}

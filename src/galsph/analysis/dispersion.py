@@ -26,7 +26,11 @@ the slope from the fit's residuals, over the range `fit_range` takes from the ru
 FIT_MIN_H median smoothing lengths of the shocked gas (below that a region sees the velocity
 field as the kernel has smoothed it, and the local slope climbs towards 1 at every N) to the
 size where sigma levels off (the region then holds "the full range of structure inherent in
-the initial distribution", Section 3.2.4), at most FIT_MAX.
+the initial distribution", Section 3.2.4), at most FIT_MAX, and never past a step in sigma
+steeper than r^1 (JUMP_SLOPE): no statistically homogeneous velocity field gives one (its
+structure function grows at most as r^2, so sigma at most as r), so there the regions have
+reached gas of another flow (the second dense layer of a uniform shock's slab, the pre-shock
+stream; benchmarks/2026-12-25-ch3-uniform-sp/).
 
 Analytic models (Section 3.3): two uniform spheres of radii r1 = 1 and r2 and equal density,
 moving at +-v0 = 1 along x, centres at y = -b/2 and +b/2; all their gas is compressed into the
@@ -217,9 +221,11 @@ def fit_slope(sizes, sigma, lo=None, hi=None):
 
 
 # fit_range: the resolved sizes start at FIT_MIN_H median h of the shocked gas; sigma has
-# levelled off where its local slope falls below FLAT_SLOPE; no fit reaches beyond FIT_MAX
+# levelled off where its local slope falls below FLAT_SLOPE; a step between two sizes steeper
+# than r^JUMP_SLOPE ends the fit below it; no fit reaches beyond FIT_MAX
 FIT_MIN_H = 3.0
 FLAT_SLOPE = 0.1
+JUMP_SLOPE = 1.0
 FIT_MAX = 0.5
 
 
@@ -235,13 +241,17 @@ def local_slopes(sizes, sigma):
     return out
 
 
-def fit_range(sizes, sigma, h, min_h=FIT_MIN_H, flat=FLAT_SLOPE, max_size=FIT_MAX):
+def fit_range(sizes, sigma, h, min_h=FIT_MIN_H, flat=FLAT_SLOPE, max_size=FIT_MAX,
+              jump=JUMP_SLOPE):
     """(lo, hi) of the sizes a run's slope is fitted over: lo = min_h h (h the median smoothing
-    length of the shocked gas); hi the size before the plateau, at most max_size.  The plateau
-    is where sigma has levelled off for good: the sizes from which the local slope (of the
-    curve above lo) stays below `flat` to the largest size; a flat stretch followed by a rise
-    (the fractals' curves) is not one.  A curve flat from lo on leaves fewer than 3 sizes in
-    the range: no power law is resolved."""
+    length of the shocked gas); hi the size before the plateau, at most max_size, and at most
+    the size below the first step of the resolved curve steeper than r^jump.  The plateau is
+    where sigma has levelled off for good: the sizes from which the local slope (of the curve
+    above lo) stays below `flat` to the largest size; a flat stretch followed by a rise (the
+    fractals' curves) is not one.  A step d ln sigma / d ln r > jump between neighbouring
+    sizes is where the regions take in another flow (module docstring); what lies above it is
+    not the power law of the gas within one flow.  A curve flat from lo on (or up to such a
+    step) leaves fewer than 3 sizes in the range: no power law is resolved."""
     sizes = np.asarray(sizes, dtype=float)
     sigma = np.asarray(sigma, dtype=float)
     lo = float(min_h * h)
@@ -256,6 +266,11 @@ def fit_range(sizes, sigma, h, min_h=FIT_MIN_H, flat=FLAT_SLOPE, max_size=FIT_MA
         # the plateau starts at the first finite size after the last rising one
         k = resolved[last + 1 + np.flatnonzero(finite[last + 1:])[0]]
         hi = min(hi, float(sizes[k - 1]) if k > 0 else 0.0)
+    good = resolved[np.isfinite(sigma[resolved]) & (sigma[resolved] > 0)]
+    steps = np.diff(np.log(sigma[good])) / np.diff(np.log(sizes[good]))
+    steep = np.flatnonzero(steps > jump)
+    if steep.size:
+        hi = min(hi, float(sizes[good[steep[0]]]))
     return lo, hi
 
 

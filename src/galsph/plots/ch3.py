@@ -13,7 +13,9 @@ Run as `python -m galsph.plots.ch3 PRODUCT --out FILE [--runs DIR ...] [--disper
 Slopes (`run_slope`): sigma of v_x against size at the scene's measurement time, fitted by
 `fit_slope` over `analysis.dispersion.fit_range`: from `fit_min_h` median smoothing lengths of
 the shocked gas (smaller regions are not resolved) to the size where sigma levels off, at most
-`fit_max`; the figures mark the fitted points. The analytic curves are fitted over the rising
+`fit_max`, and not past a step in sigma steeper than r^1; the figures mark the fitted points.
+The figures use the energy rule's shocked gas; Table 3.1 also gives the slope on each other
+rule the dispersion tables hold (SELECTION_ORDER). The analytic curves are fitted over the rising
 part (see `analytic_slopes`).
 """
 import math
@@ -56,7 +58,10 @@ RUN_ATTRS = ("scene", "seed", "n_particles")
 COST_ATTRS = RUN_ATTRS + ("time", "particle_updates", "wall_time_s", "settle_wall_time_s",
                           "threads")
 DISPERSION_COLUMNS = ("scene", "seed", "n_particles", "time", "component", "size", "sigma",
-                      "h_shocked")
+                      "selection", "h_shocked")
+# Table 3.1's slopes on the shocked gas of each selection (experiments.chapter3.shocked_gas):
+# the figures and the table's alpha_ours use the first; the others are the table's alpha_<rule>
+SELECTION_ORDER = ("energy", "dense", "density")
 MASS_LOADING_COLUMNS = ("distribution", "seed", "n_particles", "cell", "size", "sigma")
 
 
@@ -87,12 +92,14 @@ def _runs_by_scene(run_dirs):
     return out
 
 
-def load_dispersion(paths):
-    """All dispersion tables (galsph dispersion output) in one frame."""
+def load_dispersion(paths, selection=SELECTION_ORDER[0]):
+    """The rows of one shocked-gas selection (`galsph dispersion --selection`) of all the
+    dispersion tables, in one frame."""
     if not paths:
         return pd.DataFrame(columns=list(DISPERSION_COLUMNS))
-    return pd.concat([read_table("--dispersion", p, DISPERSION_COLUMNS) for p in paths],
+    disp = pd.concat([read_table("--dispersion", p, DISPERSION_COLUMNS) for p in paths],
                      ignore_index=True)
+    return disp[disp.selection == selection]
 
 
 def _curve_range(curve, fit_min_h, fit_max):
@@ -569,14 +576,42 @@ def _filling_at(scene, n, seed):
     return filling_factor(x, spec["lo"], spec["hi"])
 
 
+def _scene_slopes(disp, scene, keys, fit_min_h, fit_max):
+    """Each run's (seed, slope, fit error, fit range low, high, points) of a scene at its
+    measurement time and its slope at the thesis's time, for the runs `keys` (scene, seed, N)
+    that `disp` holds a curve of."""
+    spec = scene_spec(scene)
+    fits, early = [], []
+    for _, seed, n in keys:
+        c = _curve(disp, scene, seed=seed, n=n)
+        if c.empty:
+            continue
+        a, e, npts, lo, hi = run_slope(c, fit_min_h, fit_max)
+        fits.append((seed, a, e, lo, hi, npts))
+        c0 = _curve(disp, scene, spec["t_thesis"], seed=seed, n=n)
+        early.append(run_slope(c0, fit_min_h, fit_max)[0] if not c0.empty else math.nan)
+    return fits, early
+
+
+def _mean(fits, k):
+    return float(np.mean([f[k] for f in fits])) if fits else math.nan
+
+
+def _seed_std(fits):
+    return float(np.std([f[1] for f in fits], ddof=1)) if len(fits) > 1 else math.nan
+
+
 def table3_1(runs, dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX):
     """Table 3.1 with our numbers: F at our N (from the t = 0 snapshot) and at the thesis's N
     (the same distribution, unsettled), the slope alpha at the measurement time averaged over
     seeds, its mean fit error and its scatter over seeds, and the slope at the time of the
     thesis's figures (t = 0.25 for the sinusoidal potential), beside the thesis's F and alpha.
     fit_lo, fit_hi and fit_points are each run's fit range (`run_slope`), averaged over seeds;
-    alpha is NaN where no run resolves 3 sizes between them (sigma flat from fit_lo on)."""
-    disp = load_dispersion(dispersion)
+    alpha is NaN where no run resolves 3 sizes between them (sigma flat from fit_lo on).
+    These are on the energy rule's shocked gas; alpha_<rule>, its fit error and seed scatter
+    and fit range are the same measurement on each other selection of SELECTION_ORDER (NaN
+    where the dispersion tables do not hold it)."""
+    disp = {rule: load_dispersion(dispersion, rule) for rule in SELECTION_ORDER}
     initial = {}
     for d in runs:
         ds = run_start(d)
@@ -589,21 +624,10 @@ def table3_1(runs, dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX):
         keys = [k for k in initial if k[0] == scene]
         if not keys:
             continue
-        slopes, errs, seeds, early, ranges = [], [], [], [], []
         spec = scene_spec(scene)
-        for _, seed, n in keys:
-            c = _curve(disp, scene, seed=seed, n=n)
-            if c.empty:
-                continue
-            a, e, npts, lo, hi = run_slope(c, fit_min_h, fit_max)
-            slopes.append(a)
-            errs.append(e)
-            seeds.append(seed)
-            ranges.append((lo, hi, npts))
-            c0 = _curve(disp, scene, spec["t_thesis"], seed=seed, n=n)
-            early.append(run_slope(c0, fit_min_h, fit_max)[0] if not c0.empty else math.nan)
+        fits, early = _scene_slopes(disp[SELECTION_ORDER[0]], scene, keys, fit_min_h, fit_max)
         seed0 = min(k[1] for k in keys)
-        rows.append({
+        row = {
             "test": test, "distribution": dist, "scene": scene, "L": length, "mach": mach,
             "F_thesis_percent": f_thesis,
             "F_ours_percent": 100 * np.mean([initial[k] for k in keys]),
@@ -611,18 +635,23 @@ def table3_1(runs, dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX):
             if not dist.startswith("fractal") else 100 * filling_factor(
                 fractal_particles(**_fractal_args(dist), n_particles=None, seed=seed0),
                 scene_spec(scene)["lo"], scene_spec(scene)["hi"]),
-            "alpha_thesis": a_thesis, "alpha_ours": float(np.mean(slopes)) if slopes else math.nan,
-            "alpha_fit_error": float(np.mean(errs)) if errs else math.nan,
-            "alpha_seed_std": float(np.std(slopes, ddof=1)) if len(slopes) > 1 else math.nan,
+            "alpha_thesis": a_thesis, "alpha_ours": _mean(fits, 1),
+            "alpha_fit_error": _mean(fits, 2), "alpha_seed_std": _seed_std(fits),
             "alpha_ours_at_t_thesis": float(np.nanmean(early)) if early else math.nan,
             "t_thesis": spec["t_thesis"],
-            "n_seeds": len(slopes), "seeds": " ".join(map(str, sorted(seeds))),
+            "n_seeds": len(fits), "seeds": " ".join(map(str, sorted(f[0] for f in fits))),
             "n_particles": int(np.mean([k[2] for k in keys])),
             "n_particles_thesis": thesis_particles(scene),
             "t_measure": scene_spec(scene)["t_measure"],
-            "fit_lo": float(np.mean([r[0] for r in ranges])) if ranges else math.nan,
-            "fit_hi": float(np.mean([r[1] for r in ranges])) if ranges else math.nan,
-            "fit_points": float(np.mean([r[2] for r in ranges])) if ranges else math.nan})
+            "fit_lo": _mean(fits, 3), "fit_hi": _mean(fits, 4), "fit_points": _mean(fits, 5)}
+        for rule in SELECTION_ORDER[1:]:
+            other, _ = _scene_slopes(disp[rule], scene, keys, fit_min_h, fit_max)
+            row.update({f"alpha_{rule}": _mean(other, 1),
+                        f"alpha_{rule}_fit_error": _mean(other, 2),
+                        f"alpha_{rule}_seed_std": _seed_std(other),
+                        f"fit_lo_{rule}": _mean(other, 3), f"fit_hi_{rule}": _mean(other, 4),
+                        f"fit_points_{rule}": _mean(other, 5)})
+        rows.append(row)
     return pd.DataFrame(rows)
 
 
