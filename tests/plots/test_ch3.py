@@ -64,8 +64,11 @@ def test_figures_read_the_energy_rule_and_the_table_each_rule(tmp_path):
                _table("sp-clumps0.1", 10000, 0.2).assign(selection="dense")]).to_csv(p, index=False)
     _table("sp-clumps0.1", 20000, 0.4).to_csv(q, index=False)
     fig, frame, _ = ch3.ch3_convergence([p, q])
-    np.testing.assert_allclose(frame[frame.kind == "fit"].sort_values("n_particles").slope,
-                               [0.5, 0.4])
+    fits = frame[frame.kind == "fit"]
+    energy = fits[fits.selection == "energy"].sort_values("n_particles")
+    np.testing.assert_allclose(energy.slope, [0.5, 0.4])
+    np.testing.assert_allclose(fits[fits.selection == "dense"].slope, [0.2])
+    assert set(frame[frame.kind == "local"].selection) == {"energy"}
     keys = [("sp-clumps0.1", 1, 10000)]
     for rule, slope in (("energy", 0.5), ("dense", 0.2)):
         fits, _ = ch3._scene_slopes(ch3.load_dispersion([p], rule), "sp-clumps0.1", keys,

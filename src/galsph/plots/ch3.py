@@ -62,6 +62,7 @@ DISPERSION_COLUMNS = ("scene", "seed", "n_particles", "time", "component", "size
 # Table 3.1's slopes on the shocked gas of each selection (experiments.chapter3.shocked_gas):
 # the figures and the table's alpha_ours use the first; the others are the table's alpha_<rule>
 SELECTION_ORDER = ("energy", "dense", "density")
+RULE_STYLE = {"energy": ("-", "o"), "dense": (":", "s"), "density": ("-.", "^")}
 MASS_LOADING_COLUMNS = ("distribution", "seed", "n_particles", "cell", "size", "sigma")
 
 
@@ -723,45 +724,59 @@ def ch3_convergence(dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX, **_):
     against r / h (what depends on r / h at every N is the kernel's, not the gas's), and the
     slope against time, for every scene run at more than one N.  Seeds are grouped by the N
     asked for (`n_nominal`: the particle number to 2 significant digits; clumps give each seed
-    a slightly different count).  The CSV holds every run's fit (`kind` fit) and local slopes
-    (`kind` local)."""
+    a slightly different count).  The local slopes and the slope against time are the energy
+    rule's; the slope against N is drawn for every shocked-gas rule the tables hold (energy
+    solid, the others open markers: RULE_STYLE).  The CSV holds every run's fit (`kind` fit,
+    one row per rule: `selection`) and local slopes (`kind` local)."""
     plt = _plt()
 
-    disp = load_dispersion(dispersion)
-    disp = disp[disp.component == "x"]
     thesis = {r[0]: r[6] for r in TABLE_3_1}
     rows, local = [], []
-    for (scene, seed, n, t), c in disp.groupby(["scene", "seed", "n_particles", "time"]):
-        c = c.sort_values("size")
-        a, e, npts, lo, hi = run_slope(c, fit_min_h, fit_max)
-        t_measure = scene_spec(scene)["t_measure"]
-        nominal = int(float(f"{n:.2g}"))
-        rows.append({"kind": "fit", "scene": scene, "seed": seed, "n_particles": n,
-                     "n_nominal": nominal, "time": t, "slope": a, "fit_error": e,
-                     "fit_points": npts, "fit_lo": lo, "fit_hi": hi, "t_measure": t_measure,
-                     "alpha_thesis": thesis.get(scene, math.nan)})
-        if np.isclose(t, t_measure):
-            h = float(c["h_shocked"].iloc[0])
-            local.append(pd.DataFrame({
-                "kind": "local", "scene": scene, "seed": seed, "n_particles": n,
-                "n_nominal": nominal, "time": t,
-                "size": c["size"].values, "r_over_h": c["size"].values / h,
-                "slope": local_slopes(c["size"].values, c["sigma"].values),
-                "t_measure": t_measure}))
-    frame = pd.DataFrame(rows)
+    for rule in SELECTION_ORDER:
+        disp = load_dispersion(dispersion, rule)
+        disp = disp[disp.component == "x"]
+        for (scene, seed, n, t), c in disp.groupby(["scene", "seed", "n_particles", "time"]):
+            c = c.sort_values("size")
+            a, e, npts, lo, hi = run_slope(c, fit_min_h, fit_max)
+            t_measure = scene_spec(scene)["t_measure"]
+            nominal = int(float(f"{n:.2g}"))
+            rows.append({"kind": "fit", "selection": rule, "scene": scene, "seed": seed,
+                         "n_particles": n, "n_nominal": nominal, "time": t, "slope": a,
+                         "fit_error": e, "fit_points": npts, "fit_lo": lo, "fit_hi": hi,
+                         "t_measure": t_measure, "alpha_thesis": thesis.get(scene, math.nan)})
+            if rule == SELECTION_ORDER[0] and np.isclose(t, t_measure):
+                h = float(c["h_shocked"].iloc[0])
+                local.append(pd.DataFrame({
+                    "kind": "local", "selection": rule, "scene": scene, "seed": seed,
+                    "n_particles": n, "n_nominal": nominal, "time": t,
+                    "size": c["size"].values, "r_over_h": c["size"].values / h,
+                    "slope": local_slopes(c["size"].values, c["sigma"].values),
+                    "t_measure": t_measure}))
+    every_rule = pd.DataFrame(rows, columns=["kind", "selection", "scene", "seed", "n_particles",
+                                             "n_nominal", "time", "slope", "fit_error",
+                                             "fit_points", "fit_lo", "fit_hi", "t_measure",
+                                             "alpha_thesis"])
+    frame = every_rule[every_rule.selection == SELECTION_ORDER[0]]
     fig, axes = plt.subplots(1, 3, figsize=(14, 4))
     multi = frame.groupby("scene").n_nominal.nunique()
-    at_measure = frame[np.isclose(frame.time, frame.t_measure)]
+    at_measure = every_rule[np.isclose(every_rule.time, every_rule.t_measure)]
     local = pd.concat(local, ignore_index=True) if local else pd.DataFrame(
         columns=["scene", "seed", "n_nominal", "size", "r_over_h", "slope"])
     nmax = frame.n_nominal.max()
     for k, scene in enumerate(multi[multi > 1].index):
         color = f"C{k}"
-        g = at_measure[at_measure.scene == scene].groupby("n_nominal")
-        mean, spread = g.slope.mean(), g.slope.std(ddof=1)
-        spread = spread.where(g.seed.nunique() > 1, g.fit_error.mean())
-        axes[0].errorbar(mean.index, mean.values, spread.values, marker="o", capsize=2,
-                         label=scene, color=color)
+        for rule in SELECTION_ORDER:
+            g = at_measure[(at_measure.scene == scene) & (at_measure.selection == rule)]
+            if g.empty:
+                continue
+            g = g.groupby("n_nominal")
+            mean, spread = g.slope.mean(), g.slope.std(ddof=1)
+            spread = spread.where(g.seed.nunique() > 1, g.fit_error.mean())
+            primary = rule == SELECTION_ORDER[0]
+            axes[0].errorbar(mean.index, mean.values, spread.values, capsize=2,
+                             marker=RULE_STYLE[rule][1], ls=RULE_STYLE[rule][0],
+                             label=scene if primary else f"{scene} ({rule})", color=color,
+                             mfc=color if primary else "none")
         if scene in thesis:
             axes[0].axhline(thesis[scene], color=color, ls="--", lw=0.8)
         for n, g in local[local.scene == scene].groupby("n_nominal"):
@@ -788,7 +803,7 @@ def ch3_convergence(dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX, **_):
     fig.suptitle("Chapter 3 convergence (galsph): slope of sigma(r) against N, local slope "
                  "against r/h, slope against time", fontsize=9)
     fig.tight_layout()
-    out = pd.concat([frame, local], ignore_index=True)
+    out = pd.concat([every_rule, local], ignore_index=True)
     return fig, out, "galsph convergence chart (no thesis figure); N as listed in the CSV"
 
 
