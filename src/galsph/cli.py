@@ -12,50 +12,10 @@ import sys
 from pathlib import Path
 
 from galsph import __version__
+from galsph.commandline import (Parser, checked_out_dir, checked_output, finite_number,
+                                probe)
 
 log = logging.getLogger("galsph")
-
-
-class _Parser(argparse.ArgumentParser):
-    """An argument parser whose errors are one line on stderr and exit status 2."""
-
-    def error(self, message):
-        self.exit(2, f"galsph: error: {message}\n")
-
-
-_KINDS = {".nc": "a netCDF file", ".csv": "a CSV table", ".png": "a PNG figure",
-          ".html": "an HTML page"}
-
-
-def _checked_output(parser, path, suffix=".nc", flag="--out"):
-    """Fail unless `path` ends in `suffix` and a file can be created there (tried: `probe`)."""
-    out = Path(path)
-    if out.suffix != suffix:
-        parser.error(f"{flag} {path}: the output must be {_KINDS[suffix]} ending in {suffix}")
-    if out.is_dir():
-        parser.error(f"{flag} {path}: is a directory")
-    _probe(parser, flag, out)
-    return out
-
-
-def _checked_out_dir(parser, path, flag="--out-dir"):
-    """Fail unless `path` is a folder, or can be made one, in which files can be created."""
-    out = Path(path)
-    if out.exists() and not out.is_dir():
-        parser.error(f"{flag} {path}: exists and is not a folder")
-    _probe(parser, flag, out)
-    return out
-
-
-def _probe(parser, flag, path):
-    """Create and remove a temporary file where `path` will be written, or fail with one line."""
-    from galsph.errors import InputError
-    from galsph.io import probe_writable
-
-    try:
-        probe_writable(path)
-    except InputError as err:
-        parser.error(f"{flag} {err}")
 
 
 def _with_yaml(argv, path, parser):
@@ -211,7 +171,7 @@ def _run_shocktube(args):
         p.error(f"--resolution {args.resolution}: must be an integer >= 2")
     if not (math.isfinite(args.t_end) and args.t_end > 0):
         p.error(f"--t-end {args.t_end}: must be a finite number > 0")
-    _finite_number(p, "--checkpoint-every", args.checkpoint_every, 0.0)
+    finite_number(p, "--checkpoint-every", args.checkpoint_every, 0.0)
     _optional_numbers(p, args, _SHOCKTUBE_BOUNDS)
     if args.history is None and args.on_guard == "record":
         p.error("--on-guard record: needs --history (the guard is recorded there)")
@@ -220,13 +180,13 @@ def _run_shocktube(args):
                 "miss the history before the checkpoint)")
     if args.history_samples < 1:
         p.error(f"--history-samples {args.history_samples}: must be >= 1")
-    out = _checked_output(p, args.out)
-    history_out = (_checked_output(p, args.history, flag="--history")
+    out = checked_output(p, args.out)
+    history_out = (checked_output(p, args.history, flag="--history")
                    if args.history is not None else None)
     if history_out is not None and history_out.absolute() == out.absolute():
         p.error(f"--history {args.history}: is the same file as --out")
     if args.checkpoint_dir is not None:
-        _checked_out_dir(p, args.checkpoint_dir, "--checkpoint-dir")
+        checked_out_dir(p, args.checkpoint_dir, "--checkpoint-dir")
 
     _set_threads(p, args.threads)
 
@@ -307,10 +267,10 @@ def _run_chapter2(args):
     tables, figures = _CH2_TABLES, _ch2_figures()
     if args.product not in tables + figures:
         p.error(f"{args.product!r}: unknown product, choose from {', '.join(tables + figures)}")
-    _finite_number(p, "--window", args.window, 0.0)
+    finite_number(p, "--window", args.window, 0.0)
     if args.resolution < 2:
         p.error(f"--resolution {args.resolution}: must be an integer >= 2")
-    out = _checked_output(p, args.out, ".csv" if args.product in tables else ".png")
+    out = checked_output(p, args.out, ".csv" if args.product in tables else ".png")
 
     from galsph.errors import InputError
     from galsph.experiments import chapter2
@@ -352,24 +312,12 @@ def _run_chapter2(args):
 
 # --- settle and ics: thesis Section 4.5 ----------------------------------------------------------
 
-def _finite_number(parser, flag, value, minimum=None, strict=True, maximum=None):
-    """Fail unless value is finite, (strictly) above minimum and at most maximum."""
-    ok = math.isfinite(value) and (minimum is None or (value > minimum if strict
-                                                        else value >= minimum))
-    ok = ok and (maximum is None or value <= maximum)
-    if not ok:
-        bound = "" if minimum is None else f" {'>' if strict else '>='} {minimum:g}"
-        if maximum is not None:
-            bound += f"{' and' if bound else ''} <= {maximum:g}"
-        parser.error(f"{flag} {value}: must be a finite number{bound}")
-
-
 def _optional_numbers(parser, args, bounds):
-    """_finite_number on each option of `bounds` (name: (minimum, strict)) that was given."""
+    """finite_number on each option of `bounds` (name: (minimum, strict)) that was given."""
     for name, (minimum, strict) in bounds.items():
         value = getattr(args, name)
         if value is not None:
-            _finite_number(parser, "--" + name.replace("_", "-"), value, minimum, strict)
+            finite_number(parser, "--" + name.replace("_", "-"), value, minimum, strict)
 
 
 def _at_least(parser, flag, value, minimum):
@@ -434,16 +382,16 @@ def _run_settle(args):
     if args.seed < 0:
         p.error(f"--seed {args.seed}: must be >= 0")
     if args.t_settle is not None:
-        _finite_number(p, "--t-settle", args.t_settle, 0.0, strict=False)
+        finite_number(p, "--t-settle", args.t_settle, 0.0, strict=False)
     if args.spiral_ramp is not None:
-        _finite_number(p, "--spiral-ramp", args.spiral_ramp, 0.0, strict=False)
-    _finite_number(p, "--dt", args.dt, 0.0)
-    _finite_number(p, "--r-in", args.r_in, 0.0)
-    _finite_number(p, "--r-out", args.r_out, args.r_in)
+        finite_number(p, "--spiral-ramp", args.spiral_ramp, 0.0, strict=False)
+    finite_number(p, "--dt", args.dt, 0.0)
+    finite_number(p, "--r-in", args.r_in, 0.0)
+    finite_number(p, "--r-out", args.r_out, args.r_in)
     if args.n_arms is not None and args.n_arms < 1:
         p.error(f"--n-arms {args.n_arms}: must be >= 1")
     _set_threads(p, args.threads)
-    out = _checked_output(p, args.out)
+    out = checked_output(p, args.out)
 
     from galsph.errors import InputError
     from galsph.experiments.settle import run_settle
@@ -517,18 +465,18 @@ def _run_ics(args):
     if args.temperature is None and not args.two_phase:
         p.error("one of the arguments --temperature --two-phase is required")
     if args.temperature is not None:
-        _finite_number(p, "--temperature", args.temperature, 0.0)
-    _finite_number(p, "--cold-temperature", args.cold_temperature, 0.0)
-    _finite_number(p, "--warm-temperature", args.warm_temperature, 0.0)
+        finite_number(p, "--temperature", args.temperature, 0.0)
+    finite_number(p, "--cold-temperature", args.cold_temperature, 0.0)
+    finite_number(p, "--warm-temperature", args.warm_temperature, 0.0)
     if args.disk_mass is not None:
-        _finite_number(p, "--disk-mass", args.disk_mass, 0.0)
+        finite_number(p, "--disk-mass", args.disk_mass, 0.0)
     if args.seed < 0:
         p.error(f"--seed {args.seed}: must be >= 0")
-    _finite_number(p, "--scale-height", args.scale_height, 0.0)
-    _finite_number(p, "--dispersion", args.dispersion, 0.0, strict=False)
+    finite_number(p, "--scale-height", args.scale_height, 0.0)
+    finite_number(p, "--dispersion", args.dispersion, 0.0, strict=False)
     if args.threads < 1:
         p.error(f"--threads {args.threads}: must be >= 1")
-    out = _checked_output(p, args.out)
+    out = checked_output(p, args.out)
     if Path(args.settled).absolute() == out.absolute():
         p.error(f"--out {args.out}: would overwrite the --settled input")
 
@@ -565,8 +513,8 @@ def _run_ics_from_phantom(args):
             p.error(f"--{dest.replace('_', '-')}: has no effect with --from-phantom (the dump "
                     "gives the particles)")
     if args.temperature is not None:
-        _finite_number(p, "--temperature", args.temperature, 0.0)
-    out = _checked_output(p, args.out)
+        finite_number(p, "--temperature", args.temperature, 0.0)
+    out = checked_output(p, args.out)
     if Path(args.from_phantom).absolute() == out.absolute():
         p.error(f"--out {args.out}: would overwrite the --from-phantom input")
 
@@ -610,11 +558,11 @@ def _add_export(subparsers):
 def _run_export(args):
     p = args.parser
     if args.time is not None:
-        _finite_number(p, "--time", args.time, 0.0, strict=False)
+        finite_number(p, "--time", args.time, 0.0, strict=False)
     out = Path(args.out)
     if out.is_dir():
         p.error(f"--out {args.out}: is a directory")
-    _probe(p, "--out", out)
+    probe(p, "--out", out)
 
     from galsph.errors import InputError
     from galsph.export import export
@@ -679,17 +627,17 @@ def _run_ch3_run(args):
     from galsph.experiments.chapter3 import DT_MAX
 
     for t in args.times or []:
-        _finite_number(p, "--times", t, 0.0)
+        finite_number(p, "--times", t, 0.0)
         if abs(t / DT_MAX - round(t / DT_MAX)) >= 1e-9:
             p.error(f"--times {t}: must be a multiple of {DT_MAX}")
     for flag in ("alpha", "beta"):
         if getattr(args, flag) is not None:
-            _finite_number(p, f"--{flag}", getattr(args, flag), 0.0, strict=False)
-    _finite_number(p, "--settle-crossings", args.settle_crossings, 0.0)
+            finite_number(p, f"--{flag}", getattr(args, flag), 0.0, strict=False)
+    finite_number(p, "--settle-crossings", args.settle_crossings, 0.0)
     if args.settle_segments < 1:
         p.error(f"--settle-segments {args.settle_segments}: must be >= 1")
-    _finite_number(p, "--checkpoint-every", args.checkpoint_every, 0.0)
-    out = _checked_out_dir(p, args.out_dir)
+    finite_number(p, "--checkpoint-every", args.checkpoint_every, 0.0)
+    out = checked_out_dir(p, args.out_dir)
     _set_threads(p, args.threads)
 
     from galsph.errors import InputError, SimulationError
@@ -782,8 +730,8 @@ def _run_dispersion(args):
     if not run_dir.is_dir():
         p.error(f"--run-dir {args.run_dir}: "
                 + ("is not a folder" if Path(args.run_dir).exists() else "no such folder"))
-    _finite_number(p, "--size-min", args.size_min, 0.0)
-    _finite_number(p, "--size-max", args.size_max, args.size_min)
+    finite_number(p, "--size-min", args.size_min, 0.0)
+    finite_number(p, "--size-max", args.size_max, args.size_min)
     if args.n_sizes < 2:
         p.error(f"--n-sizes {args.n_sizes}: must be >= 2")
     if args.max_regions < 1:
@@ -791,11 +739,11 @@ def _run_dispersion(args):
     if args.min_particles < 2:
         p.error(f"--min-particles {args.min_particles}: must be >= 2")
     if args.los_step is not None:
-        _finite_number(p, "--los-step", args.los_step, 0.0)
-    _finite_number(p, "--tolerance", args.tolerance, 0.0)
+        finite_number(p, "--los-step", args.los_step, 0.0)
+    finite_number(p, "--tolerance", args.tolerance, 0.0)
     for t in args.times or []:
-        _finite_number(p, "--times", t, 0.0, strict=False)
-    out = _checked_output(p, args.out, ".csv")
+        finite_number(p, "--times", t, 0.0, strict=False)
+    out = checked_output(p, args.out, ".csv")
     initial_path = run_dir / "t0.000.nc"
     if not initial_path.is_file():
         p.error(f"--run-dir {args.run_dir}: no t0.000.nc (not a finished ch3-run folder)")
@@ -867,14 +815,14 @@ def _run_mass_loading(args):
         p.error(f"--n {args.n}: must be >= 100 (or 0 for all the points of a fractal)")
     if args.seeds < 1:
         p.error(f"--seeds {args.seeds}: must be >= 1")
-    _finite_number(p, "--cell", args.cell, 0.0)
-    _finite_number(p, "--size-min", args.size_min, 0.0)
-    _finite_number(p, "--size-max", args.size_max, args.size_min)
+    finite_number(p, "--cell", args.cell, 0.0)
+    finite_number(p, "--size-min", args.size_min, 0.0)
+    finite_number(p, "--size-max", args.size_max, args.size_min)
     if args.n_sizes < 2:
         p.error(f"--n-sizes {args.n_sizes}: must be >= 2")
     _at_least(p, "--max-regions", args.max_regions, 1)
     _at_least(p, "--min-particles", args.min_particles, 2)
-    out = _checked_output(p, args.out, ".csv")
+    out = checked_output(p, args.out, ".csv")
     _set_threads(p, args.threads)
 
     import numpy as np
@@ -949,10 +897,10 @@ def _run_disk(args):
 
     p = args.parser
     if args.temperature is not None:
-        _finite_number(p, "--temperature", args.temperature, 0.0)
-    _finite_number(p, "--t-end", args.t_end, 0.0)
-    _finite_number(p, "--snapshot-every", args.snapshot_every, 0.0)
-    _finite_number(p, "--checkpoint-every", args.checkpoint_every, 0.0)
+        finite_number(p, "--temperature", args.temperature, 0.0)
+    finite_number(p, "--t-end", args.t_end, 0.0)
+    finite_number(p, "--snapshot-every", args.snapshot_every, 0.0)
+    finite_number(p, "--checkpoint-every", args.checkpoint_every, 0.0)
     _optional_numbers(p, args, {"alpha": (0.0, False), "courant": (0.0, True),
                                 "sink_density": (0.0, True), "sink_radius": (0.0, True),
                                 "disk_mass": (0.0, True)})
@@ -965,7 +913,7 @@ def _run_disk(args):
             p.error(f"--gravity-theta {args.gravity_theta:g}: must lie in (0, 1.5]")
         if not args.self_gravity:
             p.error("--gravity-theta needs --self-gravity")
-    out_dir = _checked_out_dir(p, args.out_dir)
+    out_dir = checked_out_dir(p, args.out_dir)
     _set_threads(p, args.threads)
 
     from galsph import units
@@ -1040,21 +988,21 @@ def _add_zoom(subparsers):
 
 def _run_zoom(args):
     p = args.parser
-    _finite_number(p, "--time", args.time, 0.0)
-    _finite_number(p, "--start", args.start, 0.0, strict=False)
+    finite_number(p, "--time", args.time, 0.0)
+    finite_number(p, "--start", args.start, 0.0, strict=False)
     if not args.start < args.time:
         p.error(f"--start {args.start:g}: must be before --time {args.time:g} Myr")
     for value in args.centre:
-        _finite_number(p, "--centre", value)
-    _finite_number(p, "--size", args.size, 0.0)
+        finite_number(p, "--centre", value)
+    finite_number(p, "--size", args.size, 0.0)
     if args.factor < 2:
         p.error(f"--factor {args.factor}: must be at least 2")
     if args.buffer is not None:
-        _finite_number(p, "--buffer", args.buffer, 0.0, strict=False)
+        finite_number(p, "--buffer", args.buffer, 0.0, strict=False)
     if args.snapshot_every is not None:
-        _finite_number(p, "--snapshot-every", args.snapshot_every, 0.0)
-    _finite_number(p, "--checkpoint-every", args.checkpoint_every, 0.0)
-    out_dir = _checked_out_dir(p, args.out_dir)
+        finite_number(p, "--snapshot-every", args.snapshot_every, 0.0)
+    finite_number(p, "--checkpoint-every", args.checkpoint_every, 0.0)
+    out_dir = checked_out_dir(p, args.out_dir)
     _set_threads(p, args.threads)
 
     from galsph.errors import InputError, SimulationError
@@ -1102,7 +1050,7 @@ def _h2_parameters(p, args, factor):
                          ("zeta_diss0", True)):
         value = getattr(args, name)
         if value is not None:
-            _finite_number(p, "--" + name.replace("_", "-"), value, 0.0, strict=strict)
+            finite_number(p, "--" + name.replace("_", "-"), value, 0.0, strict=strict)
             values[name] = value
     try:
         return H2Parameters(**values)
@@ -1158,13 +1106,13 @@ def _run_h2(args):
     for flag in ("run_dir", "out"):
         if getattr(args, flag) is None:
             p.error(f"--{flag.replace('_', '-')} is required")
-    out = _checked_output(p, args.out)
-    _finite_number(p, "--disk-mass-factor", args.disk_mass_factor, 0.0)
-    _finite_number(p, "--photodissociation-factor", args.photodissociation_factor, 0.0)
+    out = checked_output(p, args.out)
+    finite_number(p, "--disk-mass-factor", args.disk_mass_factor, 0.0)
+    finite_number(p, "--photodissociation-factor", args.photodissociation_factor, 0.0)
     if args.substeps < 1:
         p.error(f"--substeps {args.substeps}: must be >= 1")
-    _finite_number(p, "--scale-height-cell", args.scale_height_cell, 0.0)
-    _finite_number(p, "--scale-height-fraction", args.scale_height_fraction, 0.0,
+    finite_number(p, "--scale-height-cell", args.scale_height_cell, 0.0)
+    finite_number(p, "--scale-height-fraction", args.scale_height_fraction, 0.0,
                    maximum=1.0)
     if args.scale_height_fraction == 1.0:
         p.error(f"--scale-height-fraction {args.scale_height_fraction}: must be < 1")
@@ -1241,10 +1189,10 @@ def _add_h2_parcel(subparsers):
 
 def _run_h2_parcel(args):
     p = args.parser
-    out = _checked_output(p, args.out)
+    out = checked_output(p, args.out)
     for flag in ("n_p", "temperature", "t_end", "column_length", "n0", "v0", "output_every",
                  "step", "photodissociation_factor"):
-        _finite_number(p, "--" + flag.replace("_", "-"), getattr(args, flag), 0.0)
+        finite_number(p, "--" + flag.replace("_", "-"), getattr(args, flag), 0.0)
     params = _h2_parameters(p, args, args.photodissociation_factor)
 
     from galsph.errors import InputError
@@ -1307,11 +1255,11 @@ def _run_clumps(args):
     for flag in ("h2", "time", "method", "out"):
         if getattr(args, flag) is None:
             p.error(f"--{flag} is required")
-    out = _checked_output(p, args.out)
-    _finite_number(p, "--time", args.time)
-    _finite_number(p, "--cell-pc", args.cell_pc, 0.0)
+    out = checked_output(p, args.out)
+    finite_number(p, "--time", args.time)
+    finite_number(p, "--cell-pc", args.cell_pc, 0.0)
     if args.threshold is not None:
-        _finite_number(p, "--threshold", args.threshold, 0.0)
+        finite_number(p, "--threshold", args.threshold, 0.0)
     x_min, x_max, y_min, y_max = args.extent
     if not (all(math.isfinite(v) for v in args.extent) and x_max > x_min and y_max > y_min):
         p.error(f"--extent {' '.join(f'{v:g}' for v in args.extent)}: needs finite "
@@ -1366,7 +1314,7 @@ def _run_clumps(args):
 
 def build_parser():
     """The `galsph` argument parser, one subparser per stage."""
-    parser = _Parser(prog="galsph", description=__doc__.splitlines()[0])
+    parser = Parser(prog="galsph", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"galsph {__version__}")
     subparsers = parser.add_subparsers(dest="command", required=True, metavar="STAGE")
     _add_shocktube(subparsers)

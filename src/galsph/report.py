@@ -230,9 +230,9 @@ def build_report(manifest, out, root=".", label=""):
 
 def main(argv=None):
     """Command line (see the module docstring). Bad input: one line, exit status 2."""
-    from .cli import _checked_output, _Parser
+    from .commandline import Parser, checked_output
 
-    parser = _Parser(prog="python -m galsph.report",
+    parser = Parser(prog="python -m galsph.report",
                      description="The HTML report of every manifest entry.")
     parser.add_argument("--manifest", default="config/figures.yaml", metavar="FIGURES.yaml")
     parser.add_argument("--out", default="results/index.html", metavar="INDEX.html")
@@ -240,7 +240,7 @@ def main(argv=None):
                         help="the work folder the manifest's paths are relative to")
     parser.add_argument("--label", default="", help="the configuration's name (config `profile`)")
     args = parser.parse_args(argv)
-    _checked_output(parser, args.out, ".html")
+    checked_output(parser, args.out, ".html")
     if not Path(args.root).is_dir():
         parser.error(f"--root {args.root}: is not a folder (the work folder of the manifest's "
                      "paths)")

@@ -9,7 +9,7 @@ from PIL import Image
 from galsph.chem.synthetic import write_synthetic_run
 from galsph.experiments.h2 import post_process, run_parcel
 from galsph.io import read_csv, write_dataset
-from galsph.plots import ch5, ch6_h2
+from galsph.plots import ch5, ch6_h2, common
 
 N = 1500
 
@@ -41,8 +41,8 @@ def _check(out, figure, numbers=True):
     meta = Image.open(out).text
     assert figure in meta["Title"] and "galsph" == meta["Software"]
     if numbers:
-        table = read_csv(ch5.numbers_path(out))
-        assert list(table.columns) == ch5.NUMBER_COLUMNS and len(table) > 0
+        table = read_csv(common.numbers_path(out))
+        assert list(table.columns) == common.NUMBER_COLUMNS and len(table) > 0
         return table
 
 
@@ -124,9 +124,9 @@ def test_studies_and_summary(data, tmp_path):
     ch5.h2_resolution([("a", single), ("b", ch5.load_h2(data["files"]["two"]))],
                       tmp_path / "r.png", t_max=40)
     _check(tmp_path / "r.png", "against N")
-    summary = ch5.h2_summary([ch5.numbers_path(tmp_path / "r.png")], [("T50", single)],
+    summary = ch5.h2_summary([common.numbers_path(tmp_path / "r.png")], [("T50", single)],
                              tmp_path / "h2_summary.csv")
-    assert list(summary.columns) == ch5.NUMBER_COLUMNS
+    assert list(summary.columns) == common.NUMBER_COLUMNS
     assert summary.quantity.str.contains("largest H2 fraction, run T50").any()
 
 

@@ -11,7 +11,7 @@ from PIL import Image
 from galsph.analysis.mass_spectrum import sample_power_law
 from galsph.errors import InputError
 from galsph.io import read_csv
-from galsph.plots import ch5, cloud_spectra as cs
+from galsph.plots import cloud_spectra as cs, common
 
 M_LOW = 1e3
 
@@ -115,8 +115,8 @@ def test_too_few_and_no_clumps(cats):
 def _check_figure(out, figure):
     assert out.is_file() and out.with_suffix(".csv").is_file()
     assert figure in Image.open(out).text["Title"]
-    numbers = read_csv(ch5.numbers_path(out))
-    assert list(numbers.columns) == ch5.NUMBER_COLUMNS
+    numbers = read_csv(common.numbers_path(out))
+    assert list(numbers.columns) == common.NUMBER_COLUMNS
     return numbers, read_csv(out.with_suffix(".csv"))
 
 

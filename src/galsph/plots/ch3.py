@@ -823,9 +823,9 @@ def check_inputs(args):
 
 
 def main(argv=None):
-    from ..cli import _Parser
+    from .common import Parser
 
-    parser = _Parser(prog="python -m galsph.plots.ch3", description=__doc__.splitlines()[0])
+    parser = Parser(prog="python -m galsph.plots.ch3", description=__doc__.splitlines()[0])
     parser.add_argument("product", choices=list(FIGURES) + list(TABLES))
     parser.add_argument("--out", required=True)
     parser.add_argument("--runs", nargs="*", default=[])

@@ -46,7 +46,9 @@ from .. import units
 from ..errors import InputError
 from ..parallel import set_threads
 from ..potentials import GalacticPotential
-from .common import (check_snapshot, checked_numbers, input_errors, pyplot as _plt, read_table,
+from .disk import (FULL_DISK, THESIS_SECTION, Snap, column_figure, map_panel, mass_density_figure,
+                   pattern_xy, plain_label, read_snaps, render, runs_text, times_note)
+from .common import (checked_numbers, input_errors, pyplot as _plt, read_table,
                      save_png as _save, write_csv as _write_csv)
 
 SPIRAL_FACTOR = 10.0  # Fig 4.1: "the spiral potential has been multiplied by a factor of 10"
@@ -180,18 +182,6 @@ def potential_table(potential=None):
 
 # --- the disk runs: Sections 4.6-4.8 (Figs 4.3-4.22), the summary table, the comparison ------
 
-# One colour scale for every column density map (the thesis: "the same scaling is used on all
-# subsequent column density plots in this chapter"), g cm^-2; the disk's mean, 2 Msun pc^-2,
-# is 4.2e-4 g cm^-2.
-COLUMN_RANGE_G_CM2 = (1e-5, 3e-2)
-MAP_CELLS = 400  # cells across a map
-THESIS_SECTION = (-9.0, -4.0, -5.0, 0.0)  # Figs 4.6, 6.1: -9 < x < -4, -5 < y < 0 kpc
-FULL_DISK = (-10.0, 10.0, -10.0, 10.0)
-MOLECULAR_DENSITY = 2.5  # Msun pc^-3, "the nominal density for molecular clouds" (Fig 4.3)
-
-
-# what a disk snapshot (--snapshots, --ring-snapshots, --spur-snapshots) must hold
-SNAPSHOT_VARIABLES = ("x", "y", "z", "vx", "vy", "vz", "mass", "rho", "h")
 # the columns ch4_comparison reads: of disk_summary.csv (--summary), fig4_11_numbers.csv
 # (--arm-numbers), ch6_two_phase.csv (--two-phase) and fig4_3.csv (--fig4-3)
 SUMMARY_COLUMNS = ("run", "n_particles", "t_ring_myr", "t_spur_myr", "contrast",
@@ -206,122 +196,6 @@ COMPARISON_TABLES = {
 }
 
 
-class Snap:
-    """A disk snapshot with the name of its run (its folder) and its path."""
-
-    def __init__(self, path, ds=None):
-        from ..io import read_dataset
-
-        self.path = Path(path)
-        self.run = self.path.parent.name
-        self.ds = check_snapshot(read_dataset(path) if ds is None else ds, path,
-                                 SNAPSHOT_VARIABLES)
-        self.time = float(self.ds.attrs.get("time", 0.0))
-        self.n = int(self.ds.sizes["particle"])
-
-    @property
-    def label(self):
-        return _temperature_label(self.ds)
-
-
-def _temperature_label(ds):
-    if int(ds.attrs.get("two_phase", 0)):
-        return "two-phase (100 K + 10$^4$ K)"
-    t = float(ds.attrs.get("temperature_k", float("nan")))
-    return f"{t:g} K" if t < 1e4 else f"10$^{{{int(round(np.log10(t)))}}}$ K"
-
-
-def _plain_label(ds):
-    if int(ds.attrs.get("two_phase", 0)):
-        return "two-phase"
-    return f"{float(ds.attrs.get('temperature_k', float('nan'))):g} K"
-
-
-def _runs_text(snaps):
-    """'T50 (N = 100,000) at 0, 100 Myr; ...' for a caption."""
-    parts = {}
-    for s in snaps:
-        parts.setdefault((s.run, s.n), []).append(f"{s.time:g}")
-    return "; ".join(f"run {run} (N = {n:,}) at {', '.join(ts)} Myr"
-                     for (run, n), ts in parts.items())
-
-
-def _times_note(snaps, thesis_times):
-    """Say where a snapshot's time differs from the thesis's."""
-    notes = [f"{s.time:g} Myr for the thesis's {t:g} Myr ({s.run} ends at {s.time:g})"
-             for s, t in zip(snaps, thesis_times) if t is not None and abs(s.time - t) > 1e-6]
-    return (" Times: " + "; ".join(notes) + ".") if notes else ""
-
-
-def _pattern_xy(snap):
-    from ..analysis.pattern import pattern_positions, snapshot_potential
-
-    return pattern_positions(snap.ds, snapshot_potential(snap.ds, str(snap.path)).spiral)
-
-
-def render(snap, extent, cells=MAP_CELLS, select=None):
-    """Column density map (galsph.analysis.maps) of a snapshot in the pattern frame."""
-    from ..analysis.maps import column_density
-
-    x, y = _pattern_xy(snap)
-    m, h = snap.ds["mass"].values, snap.ds["h"].values
-    if select is not None:
-        x, y, m, h = x[select], y[select], m[select], h[select]
-    shape = (int(round(cells * (extent[3] - extent[2]) / (extent[1] - extent[0]))), cells)
-    return column_density(x, y, m, h, extent, shape=shape)
-
-
-def _map_rows(cmap, panel, snap):
-    """The nonzero cells of a map as CSV rows (what a map figure plots)."""
-    xc, yc = np.meshgrid(cmap.x_centres, cmap.y_centres)
-    nz = cmap.sigma > 0
-    return pd.DataFrame({"panel": panel, "time_myr": snap.time, "x_kpc": xc[nz],
-                         "y_kpc": yc[nz], "sigma_msun_pc2": cmap.sigma[nz]})
-
-
-def _map_panel(ax, cmap, title=None):
-    from matplotlib.colors import LogNorm
-
-    col = np.where(cmap.sigma > 0, cmap.g_cm2(), np.nan)
-    im = ax.imshow(col, origin="lower", extent=cmap.extent, cmap="gray_r",
-                   norm=LogNorm(*COLUMN_RANGE_G_CM2), interpolation="nearest")
-    ax.set_aspect("equal")
-    ax.set_xlabel("x [kpc]")
-    ax.set_ylabel("y [kpc]")
-    if title:
-        ax.set_title(title, fontsize=9)
-    return im
-
-
-def column_figure(panels, out, thesis, caption, ncols=None, size=4.0, overlay=None):
-    """Maps of `panels` = [(Snap, extent, title)] side by side (or ncols per row), one colour
-    scale; writes the PNG and the CSV of every nonzero cell; returns the CSV frame."""
-    plt = _plt()
-    n = len(panels)
-    ncols = ncols or n
-    nrows = int(np.ceil(n / ncols))
-    widths = [(e[1] - e[0]) / (e[3] - e[2]) for _, e, _ in panels[:ncols]]
-    fig, axes = plt.subplots(nrows, ncols, figsize=(size * sum(widths) + 1.5, size * nrows),
-                             squeeze=False, layout="constrained")
-    rows = []
-    im = None
-    for k, (snap, extent, title) in enumerate(panels):
-        ax = axes[k // ncols][k % ncols]
-        cmap = render(snap, extent)
-        im = _map_panel(ax, cmap, title)
-        if overlay is not None:
-            overlay(k, ax, snap)
-        rows.append(_map_rows(cmap, k, snap))
-    for k in range(n, nrows * ncols):
-        axes[k // ncols][k % ncols].axis("off")
-    fig.colorbar(im, ax=axes.ravel().tolist(), label=r"column density [g cm$^{-2}$]",
-                 shrink=0.8)
-    frame = pd.concat(rows, ignore_index=True)
-    _save(fig, Path(out), thesis, caption)
-    _write_csv(frame, Path(out).with_suffix(".csv"))
-    return frame
-
-
 def fig4_4(snaps, out, thesis_times=(100,) * 4):
     """Fig 4.4: whole disk (20 x 20 kpc) at 100 Myr, T = 10, 100, 1000, 10^4 K."""
     letters = "abcd"
@@ -330,8 +204,8 @@ def fig4_4(snaps, out, thesis_times=(100,) * 4):
     return column_figure(panels, out, "thesis Fig 4.4",
                          "Reproduces thesis Fig 4.4: column density of the whole disk (20 x 20 "
                          "kpc, pattern frame) at 100 Myr for T = 10, 100, 1000, 10^4 K (thesis: "
-                         f"1e6 particles each). Ours: {_runs_text(snaps)}."
-                         + _times_note(snaps, thesis_times), ncols=2)
+                         f"1e6 particles each). Ours: {runs_text(snaps)}."
+                         + times_note(snaps, thesis_times), ncols=2)
 
 
 def fig4_6(snaps, out, thesis_times=(50, 100, 150)):
@@ -341,8 +215,8 @@ def fig4_6(snaps, out, thesis_times=(50, 100, 150)):
     return column_figure(panels, out, "thesis Fig 4.6",
                          "Reproduces thesis Fig 4.6: column density of -9 < x < -4, -5 < y < 0 "
                          "kpc (pattern frame), 50 K, at 50, 100, 150 Myr (thesis: 4e6 "
-                         f"particles). Ours: {_runs_text(snaps)}."
-                         + _times_note(snaps, thesis_times))
+                         f"particles). Ours: {runs_text(snaps)}."
+                         + times_note(snaps, thesis_times))
 
 
 def fig4_17(snaps, out, thesis_times=(0, 60, 160, 260)):
@@ -351,8 +225,8 @@ def fig4_17(snaps, out, thesis_times=(0, 60, 160, 260)):
     return column_figure(panels, out, "thesis Fig 4.17",
                          "Reproduces thesis Fig 4.17: column density of the whole disk (20 x 20 "
                          "kpc, pattern frame), 50 K, at 0, 60, 160, 260 Myr (thesis: 4e6 "
-                         f"particles). Ours: {_runs_text(snaps)}."
-                         + _times_note(snaps, thesis_times), ncols=2)
+                         f"particles). Ours: {runs_text(snaps)}."
+                         + times_note(snaps, thesis_times), ncols=2)
 
 
 def fig4_18(snaps, out, extent, thesis_times=(80, 120, 160)):
@@ -362,8 +236,8 @@ def fig4_18(snaps, out, extent, thesis_times=(80, 120, 160)):
                          "Reproduces thesis Fig 4.18: column density of a 2 x 4 kpc box "
                          f"({extent[0]:g} < x < {extent[1]:g}, {extent[2]:g} < y < "
                          f"{extent[3]:g} kpc, pattern frame; the thesis does not say where), "
-                         f"50 K, at 80, 120, 160 Myr. Ours: {_runs_text(snaps)}."
-                         + _times_note(snaps, thesis_times), size=5.0)
+                         f"50 K, at 80, 120, 160 Myr. Ours: {runs_text(snaps)}."
+                         + times_note(snaps, thesis_times), size=5.0)
 
 
 def fig4_19(snaps, out, thesis_times=(220, 220, 220)):
@@ -374,7 +248,7 @@ def fig4_19(snaps, out, thesis_times=(220, 220, 220)):
                          "Reproduces thesis Fig 4.19: column density of a 5 x 5 kpc section "
                          "(-9 < x < -4, -5 < y < 0 kpc, pattern frame; the thesis does not say "
                          "which) at 220 Myr for 100, 1000, 10^4 K (thesis: 1e6 particles). "
-                         f"Ours: {_runs_text(snaps)}." + _times_note(snaps, thesis_times))
+                         f"Ours: {runs_text(snaps)}." + times_note(snaps, thesis_times))
 
 
 def densest_clump(snap, region=THESIS_SECTION, r_range=(6.0, 8.5), radius=0.1):
@@ -387,7 +261,7 @@ def densest_clump(snap, region=THESIS_SECTION, r_range=(6.0, 8.5), radius=0.1):
     sig = np.where((r >= r_range[0]) & (r <= r_range[1]), cmap.sigma, -1.0)
     k = np.unravel_index(int(np.argmax(sig)), sig.shape)
     centre = (float(xc[k]), float(yc[k]))
-    x, y = _pattern_xy(snap)
+    x, y = pattern_xy(snap)
     members = np.hypot(x - centre[0], y - centre[1]) < radius
     return centre, snap.ds["particle"].values[members]
 
@@ -397,7 +271,7 @@ def clump_to_spur(snaps, out, thesis, caption, box=2.0):
     where its particles are in the second; 2 x 2 kpc maps centred on them."""
     first, second = snaps
     centre, ids = densest_clump(first)
-    x2, y2 = _pattern_xy(second)
+    x2, y2 = pattern_xy(second)
     pos = np.isin(second.ds["particle"].values, ids)
     centre2 = (float(np.median(x2[pos])), float(np.median(y2[pos])))
     half = box / 2
@@ -405,7 +279,7 @@ def clump_to_spur(snaps, out, thesis, caption, box=2.0):
     def around(c):
         return (c[0] - half, c[0] + half, c[1] - half, c[1] + half)
 
-    x1, y1 = _pattern_xy(first)
+    x1, y1 = pattern_xy(first)
     pos1 = np.isin(first.ds["particle"].values, ids)
 
     def overlay(k, ax, snap):
@@ -429,17 +303,17 @@ def fig4_20(snaps, out, thesis_times=(100, 160)):
     return clump_to_spur(snaps, out, "thesis Fig 4.20",
                          "Reproduces thesis Fig 4.20: formation of a spur (160 Myr) from a dense "
                          "clump in the arm (100 Myr), 50 K, 2 x 2 kpc (pattern frame; thesis: 4e6"
-                         f" particles, traced backwards from the spur). Ours: {_runs_text(snaps)}"
+                         f" particles, traced backwards from the spur). Ours: {runs_text(snaps)}"
                          ", traced forwards from the densest clump of the Fig 4.6 section."
-                         + _times_note(snaps, thesis_times))
+                         + times_note(snaps, thesis_times))
 
 
 def fig4_21(snaps, out, thesis_times=(180, 220)):
     return clump_to_spur(snaps, out, "thesis Fig 4.21",
                          "Reproduces thesis Fig 4.21: formation of a spur (220 Myr) from a clump "
                          "in the arm (180 Myr), 1000 K, 2 x 2 kpc (pattern frame; thesis: 1e6 "
-                         f"particles). Ours: {_runs_text(snaps)}, traced forwards from the "
-                         "densest clump of the Fig 4.6 section." + _times_note(snaps, thesis_times))
+                         f"particles). Ours: {runs_text(snaps)}, traced forwards from the "
+                         "densest clump of the Fig 4.6 section." + times_note(snaps, thesis_times))
 
 
 # --- profiles in the 7.5 kpc ring ------------------------------------------------------------
@@ -452,7 +326,7 @@ def ring_frame(snaps, column="rho_mean"):
     for s in snaps:
         prof, m = ring_measures(s.ds)
         prof.insert(0, "run", s.run)
-        prof.insert(1, "label", _plain_label(s.ds))
+        prof.insert(1, "label", plain_label(s.ds))
         prof.insert(2, "n_particles", s.n)
         prof.insert(3, "time_myr", s.time)
         prof["contrast"] = m.contrast
@@ -491,7 +365,7 @@ def fig4_5(snaps, out, thesis_times=(100, 100, 100)):
         " ring at 7.5 kpc against the clockwise azimuth (pattern frame) for 50, 1000, 10^4 K at "
         "100 Myr (thesis: 1e6 particles); dashed: the potential minima. Contrast = mean arm "
         "peak / median interarm segment; offset = peak past the minimum. Ours: "
-        f"{_runs_text(snaps)}." + _times_note(snaps, thesis_times),
+        f"{runs_text(snaps)}." + times_note(snaps, thesis_times),
         ["tab:blue", "tab:green", "tab:red"])
 
 
@@ -502,7 +376,7 @@ def fig4_8(snaps, out, thesis_times=(100, 100)):
         "Reproduces thesis Fig 4.8: mean density against azimuth at 7.5 kpc for 100 K and 10^4 K"
         " gas in the two-armed (N = 2) potential (the thesis does not give the time or N; "
         "we use 100 Myr); dashed: the potential minima. Ours: "
-        f"{_runs_text(snaps)}." + _times_note(snaps, thesis_times), ["tab:blue", "tab:red"])
+        f"{runs_text(snaps)}." + times_note(snaps, thesis_times), ["tab:blue", "tab:red"])
 
 
 def fig4_16(snaps, out, thesis_times=(100,)):
@@ -533,42 +407,13 @@ def fig4_16(snaps, out, thesis_times=(100,)):
           "Reproduces thesis Fig 4.16: dispersion of v_perp = sqrt(vx^2 + vy^2) (solid) and of vz "
           "(dotted) in 100 segments of the 200 pc ring at 7.5 kpc, 50 K, 100 Myr (thesis: 4e6 "
           "particles; inertial velocities); orange: the dispersion of the in-plane velocity "
-          f"about each segment's mean. Ours: {_runs_text(snaps)}."
-          + _times_note(snaps, thesis_times))
+          f"about each segment's mean. Ours: {runs_text(snaps)}."
+          + times_note(snaps, thesis_times))
     _write_csv(prof, Path(out).with_suffix(".csv"))
     return prof
 
 
 # --- mass against density -------------------------------------------------------------------
-
-def mass_density_figure(snaps, out, thesis, caption, labels, styles):
-    from ..analysis.density_distribution import mass_by_density
-
-    plt = _plt()
-    fig, ax = plt.subplots(figsize=(6.5, 4.5), layout="constrained")
-    rows = []
-    for s, lab, st in zip(snaps, labels, styles):
-        d = mass_by_density(s.ds["rho"].values, s.ds["mass"].values)
-        d.insert(0, "curve", lab)
-        d.insert(1, "run", s.run)
-        d.insert(2, "n_particles", s.n)
-        d.insert(3, "time_myr", s.time)
-        rows.append(d)
-        ok = d["mass"] > 0
-        ax.plot(10 ** d["log_rho_mid"][ok], d["mass"][ok], st, ms=4, label=lab, mfc="none")
-    ax.axvline(MOLECULAR_DENSITY, ls=":", color="0.4")
-    ax.text(MOLECULAR_DENSITY * 1.1, ax.get_ylim()[1] * 0.5, "2.5 M$_\\odot$ pc$^{-3}$",
-            fontsize=7, color="0.3")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel(r"density [M$_\odot$ pc$^{-3}$]")
-    ax.set_ylabel(r"mass per 0.1 dex [M$_\odot$]")
-    ax.legend(fontsize=8)
-    frame = pd.concat(rows, ignore_index=True)
-    _save(fig, Path(out), thesis, caption)
-    _write_csv(frame, Path(out).with_suffix(".csv"))
-    return frame
-
 
 def fig4_3(snaps, out, thesis_times=(0, 100, 280)):
     """Fig 4.3: mass against density, 50 K, at 0, 100 and 280 Myr."""
@@ -585,7 +430,7 @@ def fig4_3(snaps, out, thesis_times=(0, 100, 280)):
         snaps, out, "thesis Fig 4.3",
         "Reproduces thesis Fig 4.3: mass against SPH density (0.1 dex bins), 50 K, at the start,"
         " after 100 Myr and at 280 Myr (thesis: 4e6 particles); dotted: 2.5 Msun pc^-3. Ours: "
-        f"{_runs_text(snaps)}." + _times_note(snaps, thesis_times) + extra,
+        f"{runs_text(snaps)}." + times_note(snaps, thesis_times) + extra,
         labels, ["D-", "x-", "s-"])
     if dist:
         frame["ks_from_previous"] = frame["curve"].map(
@@ -599,7 +444,7 @@ def fig4_3(snaps, out, thesis_times=(0, 100, 280)):
 def _sector_mask(snap, r_range, theta_range):
     from ..analysis.pattern import flow_azimuth
 
-    x, y = _pattern_xy(snap)
+    x, y = pattern_xy(snap)
     r = np.hypot(x, y)
     th = np.degrees(flow_azimuth(x, y))
     lo, hi = theta_range
@@ -641,7 +486,7 @@ def fig4_9(snaps, out, thesis_times=(10, 50)):
     rows = []
     for ax, s in zip(axes, (early, late)):
         sub = s.ds.sel(particle=ids)
-        x, y = _pattern_xy(Snap(s.path, sub))
+        x, y = pattern_xy(Snap(s.path, sub))
         th = np.degrees(flow_azimuth(x, y))
         centre = math.degrees(math.atan2(np.mean(np.sin(np.radians(th))),
                                          np.mean(np.cos(np.radians(th)))))
@@ -660,8 +505,8 @@ def fig4_9(snaps, out, thesis_times=(10, 50)):
           "Reproduces thesis Fig 4.9: L_z (positive clockwise, per unit mass) against clockwise "
           "azimuth of particles chosen in a spiral arm at 50 Myr (here: within 6 degrees of the "
           "7.5 kpc ring's density peak, 6.5 < r < 8.5 kpc), at 10 Myr (top) and 50 Myr (bottom)"
-          f" (thesis: 4e6 particles). Ours: {_runs_text(snaps)}."
-          + _times_note(snaps, thesis_times))
+          f" (thesis: 4e6 particles). Ours: {runs_text(snaps)}."
+          + times_note(snaps, thesis_times))
     _write_csv(frame, Path(out).with_suffix(".csv"))
     return frame
 
@@ -670,7 +515,7 @@ def _track_ids(first, n=10, r_range=(6.8, 7.8)):
     """`n` particles at one azimuth (0, clockwise) spread over r_range at the first time."""
     from ..analysis.angular_momentum import same_azimuth_sample
 
-    x, y = _pattern_xy(first)
+    x, y = pattern_xy(first)
     lo, hi, tmin = _arm_sector(first)
     theta0 = np.radians((tmin + 0.5 * 360.0 / snapshot_arms(first)) % 360)  # mid-interarm
     for window in (1.0, 2.0, 4.0, 8.0, 16.0):
@@ -770,7 +615,7 @@ def arm_time_numbers(snaps, r_range=(6.8, 7.8), max_particles=4000):
     from ..analysis.disk_summary import ring_measures
 
     first = snaps[0]
-    x, y = _pattern_xy(first)
+    x, y = pattern_xy(first)
     r = np.hypot(x, y)
     ids = first.ds["particle"].values[(r >= r_range[0]) & (r < r_range[1])]
     rng = np.random.default_rng(0)
@@ -820,7 +665,7 @@ def fig4_13(snaps, out, r_range=(6.8, 7.8), max_particles=3000):
 
     snaps = sorted(snaps, key=lambda s: s.time)
     first = snaps[0]
-    x, y = _pattern_xy(first)
+    x, y = pattern_xy(first)
     r = np.hypot(x, y)
     ids = first.ds["particle"].values[(r >= r_range[0]) & (r < r_range[1])]
     if ids.size > max_particles:
@@ -884,7 +729,7 @@ def fig4_14(snaps, out, thesis_times=(0, 140, 280)):
     _save(fig, Path(out), "thesis Fig 4.14",
           "Reproduces thesis Fig 4.14: number of particles per L_z bin (positive clockwise, per "
           "unit mass) for the whole disk at the start, 140 and 280 Myr, 50 K (thesis: 4e6 "
-          f"particles). Ours: {_runs_text(snaps)}." + _times_note(snaps, thesis_times))
+          f"particles). Ours: {runs_text(snaps)}." + times_note(snaps, thesis_times))
     _write_csv(frame, Path(out).with_suffix(".csv"))
     return frame
 
@@ -897,7 +742,7 @@ def fig4_15(snaps, out, thesis_times=(50,)):
     lo, hi, tmin = _arm_sector(s)
     sel = _sector_mask(s, (6.5, 8.5), (lo, hi))
     sub = s.ds.isel(particle=np.flatnonzero(sel))
-    x, y = _pattern_xy(Snap(s.path, sub))
+    x, y = pattern_xy(Snap(s.path, sub))
     th = _unwrap_deg(np.degrees(flow_azimuth(x, y)), lo)
     r = np.hypot(x, y)
     l = lz(sub["x"].values, sub["y"].values, sub["vx"].values, sub["vy"].values)
@@ -918,7 +763,7 @@ def fig4_15(snaps, out, thesis_times=(50,)):
           "Reproduces thesis Fig 4.15: particles of a sector of the disk (6.5 < r < 8.5 kpc, one "
           "arm and the interarm gas behind it) in (theta, r) (top) and their L_z against theta "
           "(bottom) after 50 Myr, 50 K (thesis: 4e6 particles). Ours: "
-          f"{_runs_text(snaps)}." + _times_note(snaps, thesis_times))
+          f"{runs_text(snaps)}." + times_note(snaps, thesis_times))
     _write_csv(frame, Path(out).with_suffix(".csv"))
     return frame
 
@@ -1025,7 +870,7 @@ def fig4_12(snaps, out, t_pick=100.0, span=(40.0, 120.0)):
     ext = (cx - side / 2, cx + side / 2, cy - side / 2, cy + side / 2)
     mid = min(inside, key=lambda s: abs(s.time - t[k_mid]))
     cmap = render(mid, ext, cells=300)
-    _map_panel(axes[0], cmap, f"column density at {mid.time:g} Myr, path {t[0]:g}-{t[-1]:g} "
+    map_panel(axes[0], cmap, f"column density at {mid.time:g} Myr, path {t[0]:g}-{t[-1]:g} "
                               "Myr")
     axes[0].plot(xs, ys, "-", color="tab:red", lw=1.2)
     rr = np.linspace(5.0, 10.0, 200)
@@ -1068,7 +913,7 @@ def fig4_7(snaps, out, thesis_times=(None,)):
     s = snaps[0]
     pot = snapshot_potential(s.ds, str(s.path))
     sp = pot.spiral
-    x, y = _pattern_xy(s)
+    x, y = pattern_xy(s)
     r = np.hypot(x, y)
     ring = np.abs(r - 7.5) < 0.1
     lo, hi, tmin = _arm_sector(s)
@@ -1099,7 +944,7 @@ def fig4_7(snaps, out, thesis_times=(None,)):
           "potential; here the cross-section is the spiral potential along the 7.5 kpc ring "
           "across one arm, and the crosses the particles of a run in that ring placed on it at "
           "their azimuths (dashed: the minimum; flow left to right). Ours: "
-          f"{_runs_text(snaps)}." + _times_note(snaps, thesis_times))
+          f"{runs_text(snaps)}." + times_note(snaps, thesis_times))
     _write_csv(frame, Path(out).with_suffix(".csv"))
     return frame
 
@@ -1336,10 +1181,10 @@ def fig7_3(snaps, out, thesis_times=(None, None)):
     frame = column_figure(
         panels, out, "thesis Fig 7.3",
         f"Reproduces thesis Fig 7.3: a {size * 1e3:g} x {size * 1e3:g} pc section of spiral arm "
-        f"of the {_plain_label(fine.ds)} disk at {fine.time:g} Myr (pattern frame), a) in the "
+        f"of the {plain_label(fine.ds)} disk at {fine.time:g} Myr (pattern frame), a) in the "
         f"global run, b) re-run from {float(spec['start_myr']):g} Myr with the particles of the "
         f"section split {factor} ways (galsph zoom; thesis: 300 x 300 pc, 80 times the "
-        f"resolution). Ours: {_runs_text(snaps)}.")
+        f"resolution). Ours: {runs_text(snaps)}.")
     inside = [in_section(s.ds, (cx, cy), half, "pattern") for s in snaps]
     peak = frame.groupby("panel").sigma_msun_pc2.max()
     fraction = contamination(fine.ds, spec["centre_kpc"], size, spec.get("frame", "snapshot"))[0]
@@ -1384,22 +1229,11 @@ DISK_FIGURES = {
 }
 
 
-def _snaps(parser, paths, flag="--snapshots"):
-
-    out = []
-    for p in paths:
-        try:
-            out.append(Snap(p))
-        except InputError as err:
-            parser.error(" ".join(f"{flag}: {err}".split()))
-    return out
-
-
 def main(argv=None):
     """Command line: one figure or table per call (see the module docstring)."""
-    from ..cli import _Parser, _checked_output
+    from .common import Parser, checked_output
 
-    parser = _Parser(prog="python -m galsph.plots.ch4",
+    parser = Parser(prog="python -m galsph.plots.ch4",
                      description="Figures and tables of thesis Chapter 4.")
     sub = parser.add_subparsers(dest="what", required=True)
     p1 = sub.add_parser("fig4_1", help="thesis Fig 4.1")
@@ -1454,7 +1288,7 @@ def main(argv=None):
     args = parser.parse_args(argv)
     what = args.what
     suffix = ".csv" if what in ("potential_table", "disk_summary", "ch4_comparison") else ".png"
-    _checked_output(parser, args.out, suffix)
+    checked_output(parser, args.out, suffix)
     checked_numbers(parser, [
         ("--spacing", getattr(args, "spacing", None), 0, True),
         ("--shown", getattr(args, "shown", None), 1, False),
@@ -1497,14 +1331,14 @@ def main(argv=None):
             if not (e[1] > e[0] and e[3] > e[2]):
                 parser.error(f"--extent {' '.join(map(str, e))}: needs XMIN < XMAX, YMIN < YMAX")
             options["extent"] = e
-        snaps = _snaps(parser, args.snapshots)
+        snaps = read_snaps(parser, args.snapshots)
         with input_errors(parser, f"{what}: "):
             func(snaps, args.out, **options)
     elif what == "disk_summary":
         if len(args.ring_snapshots) != len(args.spur_snapshots):
             parser.error("--ring-snapshots and --spur-snapshots: give one of each per run")
-        ring = _snaps(parser, args.ring_snapshots, "--ring-snapshots")
-        spur = _snaps(parser, args.spur_snapshots, "--spur-snapshots")
+        ring = read_snaps(parser, args.ring_snapshots, "--ring-snapshots")
+        spur = read_snaps(parser, args.spur_snapshots, "--spur-snapshots")
         with input_errors(parser, "disk_summary: "):
             table = disk_summary(ring, spur, args.benchmarks_dir, args.run_threads)
         _write_csv(table, args.out)
@@ -1526,7 +1360,7 @@ def main(argv=None):
                                   frames.get("--arm-numbers"), frames.get("--two-phase"))
         _write_csv(table, args.out)
     elif what == "ch4_convergence":
-        snaps = _snaps(parser, args.snapshots)
+        snaps = read_snaps(parser, args.snapshots)
         with input_errors(parser, "ch4_convergence: "):
             summary = disk_summary(snaps, snaps, args.benchmarks_dir, args.run_threads)
         convergence_figure(summary, list(summary["run"]), args.out)

@@ -35,11 +35,10 @@ import pandas as pd
 
 from .. import units
 from ..errors import InputError
-from .common import (checked_numbers, checked_output, input_errors, read_input, read_snapshot,
-                     read_table, pyplot as _plt, save_png as _save, write_csv as _write_csv)
+from .common import (NUMBER_COLUMNS, checked_numbers, checked_output, input_errors, read_input,
+                     read_snapshot, read_table, pyplot as _plt, save_png as _save,
+                     write_csv as _write_csv, labelled_paths, write_numbers)
 
-NUMBER_COLUMNS = ["figure", "quantity", "thesis", "thesis_n", "galsph", "galsph_n", "units",
-                  "note"]
 DISK_MASS = 5e8  # Msun, Section 4.5
 # map ranges (g cm^-2): the disk's mean column is ~4e-4 (2 Msun pc^-2, Section 4.5); the thesis
 # quotes H2 columns of 5e-4 - 1e-2 g cm^-2 (Section 6.2.3)
@@ -55,17 +54,6 @@ MAP_CELLS = 300
 
 
 # --- plumbing ---------------------------------------------------------------------------------
-
-def numbers_path(out):
-    out = Path(out)
-    return out.with_name(out.stem + "_numbers.csv")
-
-
-def _write_numbers(rows, out):
-    frame = pd.DataFrame(rows, columns=NUMBER_COLUMNS)
-    _write_csv(frame, numbers_path(out))
-    return frame
-
 
 # what the inputs must hold: an H2 result (--h2, --runs, --sweep: `galsph h2`), a parcel
 # integration (--parcels: `galsph h2-parcel`) and a disk snapshot (--snapshots)
@@ -214,7 +202,7 @@ def fig5_1(parcels, out):
         num.append(("5.1", f"{column} column: largest difference from the reference solution",
                     "", "", f"{max(x[5] for x in sel):.2e}", "", "2n(H2)/n_p",
                     "scipy Radau, rtol 1e-10"))
-    _write_numbers(num, out)
+    write_numbers(num, out)
     return pd.concat(rows, ignore_index=True)
 
 
@@ -365,7 +353,7 @@ def fig5_2(frame, out, every=10):
     _write_csv(pd.DataFrame({"particle": frame["ids"][sel], "rho_g_cm3": rho,
                              "h2_fraction": f}), out.with_suffix(".csv"))
     cut = density_cutoff(frame["rho"], frame["f"])
-    _write_numbers([("5.2", "density below which the gas is atomic", "1e-24", "4e6",
+    write_numbers([("5.2", "density below which the gas is atomic", "1e-24", "4e6",
                      f"{cut:.2e}", frame["n"], "g cm-3",
                      "ours: 1st percentile of rho among particles with 2n(H2)/n_p > 0.01")], out)
 
@@ -410,7 +398,7 @@ def fig5_3(h2, first, out, point=None, n_tracks=6):
           f"N = {first['n']} (thesis: 4e6), snapshots every {dt:g} Myr.")
     _write_csv(pd.DataFrame(table), out.with_suffix(".csv"))
     peaks = [float(np.max(table[k])) for k in table if k != "time_myr"]
-    _write_numbers([("5.3", "H2 fraction the tracked particles reach in the arms", "~0.5",
+    write_numbers([("5.3", "H2 fraction the tracked particles reach in the arms", "~0.5",
                      "4e6", f"{np.median(peaks):.2f}", first["n"], "1",
                      "ours: median over the particles of their largest fraction "
                      f"({', '.join(f'{p:.2f}' for p in peaks)})")], out)
@@ -489,7 +477,7 @@ def fig5_7(frames, out):
           "particles in 100 azimuthal segments of the ring 7.4 < r < 7.6 kpc of the 50 K run at "
           f"{', '.join(str(f['t']) for f in frames)} Myr, N = {frames[0]['n']} (thesis: 4e6).")
     _write_csv(pd.concat(rows, ignore_index=True), out.with_suffix(".csv"))
-    _write_numbers(num, out)
+    write_numbers(num, out)
 
 
 # --- Figs 5.8, 5.9: the sweeps ------------------------------------------------------------------
@@ -576,7 +564,7 @@ def fig5_8(table, out):
                      f"photodissociation x {G:g}", "yes" if (F, G) != (1.0, 1.0) else "no",
                      "4e6", "yes" if r.final_h2_mass_msun >= 0.999 * r.max_h2_mass_msun
                      else "no", n, "", "Section 5.3.2; single phase peaks near 100 Myr"))
-    _write_numbers(rows, out)
+    write_numbers(rows, out)
 
 
 def fig5_9(table, out):
@@ -611,7 +599,7 @@ def fig5_9(table, out):
                  ("5.9", f"arm / interarm H2 density ratio, {label}", ratio, "4e6",
                   f"{r.h2_density_ratio:.3g}", n, "1",
                   "means of segment means; Section 5.5 quotes ~5 for the low rate")]
-    _write_numbers(rows, out)
+    write_numbers(rows, out)
 
 
 # --- studies beyond the thesis ------------------------------------------------------------------
@@ -706,7 +694,7 @@ def h2_integration(out):
                      "", "", f"{int(ok.rate_evaluations.min())}" if len(ok) else "not reached",
                      "", "", f"{int(ok.steps_per_frame.min())} steps per frame" if len(ok)
                      else ""))
-    _write_numbers(rows, out)
+    write_numbers(rows, out)
     return table
 
 
@@ -773,7 +761,7 @@ def h2_variants(items, out, reference_label=None, compare_at=100.0):
           "the previous-frame column against the self-consistent one, sub-steps, the midpoint "
           f"rule, and snapshot cadence (line style). Not a thesis figure. N = {n}.")
     _write_csv(pd.concat(rows, ignore_index=True), out.with_suffix(".csv"))
-    _write_numbers(num, out)
+    write_numbers(num, out)
 
 
 def h2_resolution(items, out, t_max=100.0):
@@ -807,7 +795,7 @@ def h2_resolution(items, out, t_max=100.0):
           "number, with the thesis's 13% at 4e6 and 6-9% at 1e6 (Section 5.2: the fraction "
           "rises with resolution).")
     _write_csv(table, out.with_suffix(".csv"))
-    _write_numbers([("5.2", f"largest H2 fraction up to {t_max:g} Myr, 50 K, N = "
+    write_numbers([("5.2", f"largest H2 fraction up to {t_max:g} Myr, 50 K, N = "
                      f"{int(r.n_particles)}", "0.13", "4e6", f"{r.max_h2_fraction:.4f}",
                      int(r.n_particles), "1", "the fraction rises with N (Section 5.5)")
                     for r in table.itertuples()], out)
@@ -857,21 +845,11 @@ def _frames(snapshots, h2):
     return [snapshot_with_h2(p, h2) for p in snapshots]
 
 
-def _labelled(pairs, parser, flag):
-    out = []
-    for item in pairs:
-        if "=" not in item:
-            parser.error(f"{flag} {item}: expected LABEL=FILE")
-        label, path = item.split("=", 1)
-        out.append((label, path))
-    return out
-
-
 def main(argv=None):
     """Command line: one product per call (see the module docstring)."""
-    from ..cli import _Parser
+    from .common import Parser
 
-    parser = _Parser(prog="python -m galsph.plots.ch5",
+    parser = Parser(prog="python -m galsph.plots.ch5",
                      description="Figures and tables of thesis Chapter 5 (H2).")
     sub = parser.add_subparsers(dest="what", required=True)
     p = sub.add_parser("fig5_1")
@@ -944,7 +922,7 @@ def _dispatch(args, parser):
         fig5_3(h2, snapshot_with_h2(args.snapshots[0], h2), args.out,
                tuple(args.point) if args.point else None)
     elif what in ("fig5_4", "h2_variants", "h2_resolution", "h2_summary"):
-        runs = _labelled(args.runs, parser, "--runs")
+        runs = labelled_paths(args.runs, parser, "--runs")
         if what == "h2_variants" and args.reference is not None and \
                 args.reference not in [label for label, _ in runs]:
             parser.error(f"--reference {args.reference}: not a label of --runs "
@@ -960,7 +938,7 @@ def _dispatch(args, parser):
         else:
             h2_summary(args.numbers, items, args.out)
     elif what == "fig5_5":
-        runs = _labelled(args.runs, parser, "--runs")
+        runs = labelled_paths(args.runs, parser, "--runs")
         if len(runs) != len(args.snapshots):
             parser.error("fig5_5: give one snapshot per run")
         items = []

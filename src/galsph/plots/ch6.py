@@ -7,7 +7,7 @@ ch6_two_phase   the Section 6.2 findings (cold gas in dense clumps confined by t
                 its shock offset from the warm gas's, the narrow cold arm) beside ours
 
 Each figure is written with the CSV of what it plots; the PNG metadata says which thesis figure
-it reproduces and at what resolution. The column density maps are those of galsph.plots.ch4
+it reproduces and at what resolution. The column density maps are those of galsph.plots.disk
 (galsph.analysis.maps, pattern frame, one colour scale). Run as
 
     python -m galsph.plots.ch6 fig6_1 --snapshots A.nc B.nc C.nc --out fig6_1.png
@@ -21,9 +21,10 @@ import pandas as pd
 
 from ..errors import InputError
 from ..parallel import set_threads
-from .common import checked_numbers, input_errors
-from .ch4 import (MOLECULAR_DENSITY, THESIS_SECTION, _pattern_xy, _plt, _runs_text,
-                  _save, _times_note, _write_csv, column_figure, mass_density_figure)
+from .common import (checked_numbers, input_errors, pyplot as _plt, save_png as _save,
+                     write_csv as _write_csv)
+from .disk import (MOLECULAR_DENSITY, THESIS_SECTION, column_figure, mass_density_figure,
+                   pattern_xy, read_snaps, runs_text, times_note)
 
 T_SPLIT = 1000.0  # K: cold below, warm above (the phases are 100 K and 10^4 K)
 
@@ -47,14 +48,14 @@ def fig6_1(snaps, out, thesis_times=(60, 140, 220)):
                          "Reproduces thesis Fig 6.1: column density (both phases) of -9 < x < -4,"
                          " -5 < y < 0 kpc (pattern frame) of the two-phase disk (100 K + 10^4 K,"
                          " 1e9 Msun) at 60, 140, 220 Myr (thesis: 6e6 particles). Ours: "
-                         f"{_runs_text(snaps)}." + _times_note(snaps, thesis_times))
+                         f"{runs_text(snaps)}." + times_note(snaps, thesis_times))
 
 
 def fig6_2(snaps, out, thesis_times=(100,), extent=THESIS_SECTION):
     """Fig 6.2: positions of the cold (blue) and warm (red) particles in a section."""
     s = snaps[0]
     cold = _cold(s)
-    x, y = _pattern_xy(s)
+    x, y = pattern_xy(s)
     inside = (x >= extent[0]) & (x < extent[1]) & (y >= extent[2]) & (y < extent[3])
     plt = _plt()
     fig, axes = plt.subplots(1, 2, figsize=(11, 5.4), sharey=True, layout="constrained")
@@ -79,8 +80,8 @@ def fig6_2(snaps, out, thesis_times=(100,), extent=THESIS_SECTION):
           "Reproduces thesis Fig 6.2: positions of the 100 K (blue) and 10^4 K (red) particles "
           f"of a section of the two-phase disk ({extent[0]:g} < x < {extent[1]:g}, {extent[2]:g}"
           f" < y < {extent[3]:g} kpc, pattern frame; the thesis does not say which section) "
-          f"after 100 Myr (thesis: 6e6 particles). Ours: {_runs_text(snaps)}."
-          + _times_note(snaps, thesis_times))
+          f"after 100 Myr (thesis: 6e6 particles). Ours: {runs_text(snaps)}."
+          + times_note(snaps, thesis_times))
     _write_csv(frame, Path(out).with_suffix(".csv"))
     return frame
 
@@ -92,7 +93,7 @@ def fig6_3(snaps, out, thesis_times=(100, 100)):
         "Reproduces thesis Fig 6.3: mass against SPH density (0.1 dex bins) of the two-phase and "
         "the single-phase (50 K) disks after 100 Myr (thesis: 6e6 and 4e6 particles; the "
         "two-phase disk has twice the mass); dotted: 2.5 Msun pc^-3. Ours: "
-        f"{_runs_text(snaps)}." + _times_note(snaps, thesis_times),
+        f"{runs_text(snaps)}." + times_note(snaps, thesis_times),
         [f"two-phase, {snaps[0].time:g} Myr", f"single phase ({snaps[1].label}), "
                                                f"{snaps[1].time:g} Myr"], ["x-", "o-"])
 
@@ -167,10 +168,9 @@ FIGURES = {
 
 def main(argv=None):
     """Command line: one figure or table per call (see the module docstring)."""
-    from ..cli import _Parser, _checked_output
-    from .ch4 import _snaps
+    from .common import Parser, checked_output
 
-    parser = _Parser(prog="python -m galsph.plots.ch6",
+    parser = Parser(prog="python -m galsph.plots.ch6",
                      description="Figures and tables of thesis Section 6.2.")
     sub = parser.add_subparsers(dest="what", required=True)
     for name, (_, count, text) in FIGURES.items():
@@ -184,7 +184,7 @@ def main(argv=None):
     p.add_argument("--single-phase", required=True, metavar="SNAPSHOT.nc")
     p.add_argument("--out", required=True, metavar="CSV")
     args = parser.parse_args(argv)
-    _checked_output(parser, args.out, ".png" if args.what in FIGURES else ".csv")
+    checked_output(parser, args.out, ".png" if args.what in FIGURES else ".csv")
     checked_numbers(parser, [("--thesis-times", getattr(args, "thesis_times", None), 0, False),
                              ("--threads", getattr(args, "threads", None), 1, False)])
     with input_errors(parser, "--threads: "):
@@ -192,14 +192,14 @@ def main(argv=None):
     with input_errors(parser, f"{args.what}: "):
         if args.what in FIGURES:
             func, _, _ = FIGURES[args.what]
-            snaps = _snaps(parser, args.snapshots)
+            snaps = read_snaps(parser, args.snapshots)
             for s in (snaps if args.what in ("fig6_1", "fig6_2") else snaps[:1]):
                 _cold(s)
             options = {"thesis_times": tuple(args.thesis_times)} if args.thesis_times else {}
             func(snaps, args.out, **options)
         else:
-            two, one = _snaps(parser, [args.two_phase], "--two-phase")[0], \
-                _snaps(parser, [args.single_phase], "--single-phase")[0]
+            two, one = read_snaps(parser, [args.two_phase], "--two-phase")[0], \
+                read_snaps(parser, [args.single_phase], "--single-phase")[0]
             _cold(two)
             _write_csv(two_phase_table(two, one), args.out)
     return 0

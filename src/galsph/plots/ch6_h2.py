@@ -16,7 +16,8 @@ import numpy as np
 import pandas as pd
 
 from . import ch5
-from .common import checked_output, input_errors
+from .common import (checked_output, input_errors, labelled_paths, pyplot, save_png,
+                     write_csv, write_numbers)
 
 THRESHOLDS = np.round(np.arange(0.05, 0.951, 0.05), 2)
 COLD_BELOW = 1000.0  # K: the cold phase of Section 6.1 is 100 K, the warm 1e4 K
@@ -53,14 +54,14 @@ def fig6_4(frame, h2, out):
              f"{cold_end:.4f}", n, "1", ""),
             ("6.4", "H2 mass rises to the end of the run", "yes", "6e6",
              "yes" if frac[-1] >= 0.999 * frac.max() else "no", n, "", "")]
-    ch5._write_numbers(rows, out)
+    write_numbers(rows, out)
 
 
 def fig6_5(frame, out):
     """Fig 6.5: segment means at 7.5 kpc of the warm gas, the cold gas and the H2 density."""
     from ..analysis.h2_regions import arm_interarm, azimuthal_profile
 
-    plt = ch5._plt()
+    plt = pyplot()
     cold = cold_gas(frame)
     rho, f = frame["rho"], frame["f"]
     r = np.hypot(frame["x"], frame["y"])
@@ -82,13 +83,13 @@ def fig6_5(frame, out):
                  f"{frame['n']:,} (cf. thesis Fig 6.5)", fontsize=9)
     fig.tight_layout()
     out = Path(out)
-    ch5._save(fig, out, "thesis Fig 6.5",
+    save_png(fig, out, "thesis Fig 6.5",
               "Reproduces thesis Fig 6.5: mean density of the 1e4 K gas (dotted), the 100 K gas "
               "(dashed, HI + H2) and H2 (solid) in 100 segments of the ring 7.4 < r < 7.6 kpc, "
               f"two-phase run at {frame['t']:g} Myr, N = {frame['n']} (thesis: 6e6). Segment "
               "means over all particles of the segment (the other phase counting zero).")
     prof.insert(0, "time_myr", frame["t"])
-    ch5._write_csv(prof, out.with_suffix(".csv"))
+    write_csv(prof, out.with_suffix(".csv"))
     sel = ring & cold
     num = []
     if sel.any():
@@ -109,14 +110,14 @@ def fig6_5(frame, out):
                 f"{cold_ring['interarm_h2_fraction']:.3f}", n, "1", ""),
                ("6.5", "interarm H2 density / cold (HI + H2) density (ring)", "1/10", "6e6",
                 f"{ratio:.3f}", n, "1", "density-weighted")]
-    ch5._write_numbers(num, out)
+    write_numbers(num, out)
 
 
 def fig6_6(items, out, thresholds=THRESHOLDS):
     """Fig 6.6: mean time above each H2 fraction, one line per (label, h2 dataset)."""
     from ..analysis.h2_regions import time_above
 
-    plt = ch5._plt()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(6, 4.5))
     tables, num = [], []
     thesis = {"single": {0.5: "~40", 0.9: "~5"}, "two-phase": {0.5: "~60", 0.9: "~10"}}
@@ -145,19 +146,19 @@ def fig6_6(items, out, thresholds=THRESHOLDS):
                  fontsize=9)
     fig.tight_layout()
     out = Path(out)
-    ch5._save(fig, out, "thesis Fig 6.6",
+    save_png(fig, out, "thesis Fig 6.6",
               "Reproduces thesis Fig 6.6: for each H2 fraction, the mean over the particles that "
               "exceed it of the total time they spend above it; runs "
               f"{', '.join(l for l, _ in items)} at N = "
               f"{', '.join(str(ch5.n_of(d)) for _, d in items)} (thesis: 4e6 and 6e6).")
-    ch5._write_csv(pd.concat(tables, ignore_index=True), out.with_suffix(".csv"))
-    ch5._write_numbers(num, out)
+    write_csv(pd.concat(tables, ignore_index=True), out.with_suffix(".csv"))
+    write_numbers(num, out)
 
 
 def main(argv=None):
-    from ..cli import _Parser
+    from .common import Parser
 
-    parser = _Parser(prog="python -m galsph.plots.ch6_h2",
+    parser = Parser(prog="python -m galsph.plots.ch6_h2",
                      description="The H2 figures of thesis Chapter 6.")
     sub = parser.add_subparsers(dest="what", required=True)
     for name in ("fig6_4", "fig6_5"):
@@ -173,7 +174,7 @@ def main(argv=None):
     with input_errors(parser):
         if args.what == "fig6_6":
             fig6_6([(label, ch5.load_h2(path, "--runs", "series"))
-                    for label, path in ch5._labelled(args.runs, parser, "--runs")], args.out)
+                    for label, path in labelled_paths(args.runs, parser, "--runs")], args.out)
         else:
             h2 = ch5.load_h2(args.h2, use="fig6_4" if args.what == "fig6_4" else "snapshot")
             frame = ch5.snapshot_with_h2(args.snapshots[0], h2)

@@ -46,7 +46,7 @@ def disk_mass(ds):
 
 def sink_positions(ds):
     """Pattern-frame x, y (kpc) and mass (Msun) of a snapshot's sinks (empty without them),
-    in the frame of the maps (`plots.ch4.render`)."""
+    in the frame of the maps (`plots.disk.render`)."""
     if "sink_mass" not in ds or ds.sizes.get("sink", 0) == 0:
         return np.empty(0), np.empty(0), np.empty(0)
     x, y = ds["sink_x"].values, ds["sink_y"].values
@@ -80,7 +80,7 @@ def label(path, ds):
 
 def fig7_1(paths, out):
     """Fig 7.1: the maps, Q(R) and the numbers (module docstring)."""
-    from .ch4 import Snap, _map_panel, _map_rows, render
+    from .disk import Snap, map_panel, map_rows, render
 
     snaps = [Snap(p, read_snapshot("--snapshots", p, SNAPSHOT_VARIABLES)) for p in paths]
     if not self_gravitating(snaps[0].ds.attrs.get("config", "")):
@@ -92,9 +92,9 @@ def fig7_1(paths, out):
     im = None
     for k, snap in enumerate(snaps):
         cmap = render(snap, FULL_DISK)
-        im = _map_panel(axes[k], cmap, f"{'ab'[k]}) {label(snap.path, snap.ds)}")
+        im = map_panel(axes[k], cmap, f"{'ab'[k]}) {label(snap.path, snap.ds)}")
         draw_sinks(axes[k], snap.ds)
-        rows.append(_map_rows(cmap, k, snap))
+        rows.append(map_rows(cmap, k, snap))
         q = snapshot_toomre(snap.ds)
         axes[-1].plot(q["r_kpc"], q["q_thermal"], label=f"{'ab'[k]}) thermal")
         axes[-1].plot(q["r_kpc"], q["q_effective"], "--", label=f"{'ab'[k]}) with $\\sigma_R$")
@@ -180,9 +180,9 @@ def collapse(run_dirs, out):
 
 
 def main(argv=None):
-    from ..cli import _Parser, _checked_output
+    from .common import Parser, checked_output
 
-    parser = _Parser(prog="python -m galsph.plots.ch7", description=__doc__.split("\n")[0])
+    parser = Parser(prog="python -m galsph.plots.ch7", description=__doc__.split("\n")[0])
     sub = parser.add_subparsers(dest="what", required=True)
     p = sub.add_parser("fig7_1", help="thesis Fig 7.1")
     p.add_argument("--snapshots", nargs="+", required=True, metavar="SNAPSHOT.nc",
@@ -194,7 +194,7 @@ def main(argv=None):
                    help="folders of disk runs with self-gravity (and sinks)")
     p.add_argument("--out", required=True, metavar="PNG")
     args = parser.parse_args(argv)
-    _checked_output(parser, args.out, ".png")
+    checked_output(parser, args.out, ".png")
     with input_errors(parser):
         if args.what == "fig7_1":
             if len(args.snapshots) > 2:

@@ -45,9 +45,8 @@ import pandas as pd
 
 from ..analysis.mass_spectrum import binned_least_squares_slope, fit_power_law, mass_spectrum
 from ..errors import InputError
-from .ch5 import _write_numbers
 from .common import (checked_numbers, checked_output, input_errors, read_input,
-                     pyplot as _plt, save_png as _save, write_csv as _write_csv)
+                     pyplot as _plt, save_png as _save, write_csv as _write_csv, write_numbers)
 
 MIN_PARTICLES = 30  # thesis: clumps of "> 30 particles"
 MIN_CLUMPS = 5  # fewer clumps than this in a fit: NaN slopes, with a note
@@ -339,7 +338,7 @@ def fig6_10(two_phase, single, out, min_particles=MIN_PARTICLES, m_min=None,
           _caption("Fig 6.10", (two_phase, single), min_particles))
     _write_csv(pd.concat([s for s in specs if not s.empty] or [specs[0]], ignore_index=True),
                Path(out).with_suffix(".csv"))
-    return _write_numbers(rows, out)
+    return write_numbers(rows, out)
 
 
 def fig6_12(ds, out, min_particles=MIN_PARTICLES, m_min=None, bins_per_decade=BINS_PER_DECADE):
@@ -375,7 +374,7 @@ def fig6_12(ds, out, min_particles=MIN_PARTICLES, m_min=None, bins_per_decade=BI
           _caption("Fig 6.12", (ds,), min_particles) + " Regions from the catalogue's arm flag.")
     _write_csv(pd.concat([s for s in specs if not s.empty] or [specs[0]], ignore_index=True),
                Path(out).with_suffix(".csv"))
-    return _write_numbers(rows, out)
+    return write_numbers(rows, out)
 
 
 # --- command line -----------------------------------------------------------------------------
@@ -385,9 +384,9 @@ COUNTS = {"fig6_10": 2, "fig6_12": 1}
 
 def main(argv=None):
     """Command line: one product per call (see the module docstring)."""
-    from ..cli import _Parser
+    from .common import Parser
 
-    parser = _Parser(prog="python -m galsph.plots.cloud_spectra",
+    parser = Parser(prog="python -m galsph.plots.cloud_spectra",
                      description="Cloud mass spectra of thesis Sections 6.2.2-6.2.3.")
     sub = parser.add_subparsers(dest="what", required=True)
     helps = {"fig6_10": ("Fig 6.10: two-phase and single-phase CF1 spectra",

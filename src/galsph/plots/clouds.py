@@ -36,10 +36,10 @@ import numpy as np
 import pandas as pd
 
 from ..errors import InputError
-from .ch5 import _write_numbers, draw_h2_map, load_h2, snapshot_with_h2
+from .ch5 import draw_h2_map, load_h2, snapshot_with_h2
 from .cloud_spectra import THESIS_SLOPES, region_fit
 from .common import (checked_numbers, input_errors, read_input, read_snapshot, read_table,
-                     pyplot as _plt, save_png as _save, write_csv as _write_csv)
+                     pyplot as _plt, save_png as _save, write_csv as _write_csv, write_numbers)
 
 T_SPLIT = 1000.0  # K: the cold (100 K) phase below, the warm (10^4 K) above (as plots.ch6)
 SIGMA_THRESHOLD = 4.0  # Msun pc^-2: the finders' threshold (Section 6.2.2), the dashed line
@@ -252,7 +252,7 @@ def fig6_9(two_phase, single, out, extent=(-10.0, 0.0, -10.0, 0.0), min_particle
         f"({_fmt_n(two_phase)}, {_fmt_n(single)} particles; thesis 6e6, 4e6).")
     _save(fig, out, "thesis Fig 6.9", description)
     _write_csv(table, Path(out).with_suffix(".csv"))
-    _write_numbers(rows, out)
+    write_numbers(rows, out)
     return table, fits
 
 
@@ -328,7 +328,7 @@ def section_figure(cat, frame, out, extent, min_particles=30, two_phase=True, fi
         f"section (thesis: 6e6 two-phase, 4e6 at 50 K, {THESIS_PARTICLE_MSUN:.0f} Msun).")
     _save(fig, out, f"thesis Fig {figure}", description)
     _write_csv(table, Path(out).with_suffix(".csv"))
-    _write_numbers(rows, out)
+    write_numbers(rows, out)
     return table
 
 
@@ -403,7 +403,7 @@ def fig6_11(cat, frame, out, min_particles=30):
         f"particles in grey. {_fmt_n(cat)} particles (thesis 6e6).")
     _save(fig, out, "thesis Fig 6.11", description)
     _write_csv(table, Path(out).with_suffix(".csv"))
-    _write_numbers(rows, out)
+    write_numbers(rows, out)
     return table
 
 
@@ -580,7 +580,7 @@ def zoom_convergence(global_cat, zooms, out, extent, min_particles=30, cost_expo
         "one.")
     _save(fig, out, "zoom convergence", description)
     _write_csv(table, Path(out).with_suffix(".csv"))
-    _write_numbers(numbers, out)
+    write_numbers(numbers, out)
     return table
 
 
@@ -851,9 +851,9 @@ def resolution_table(catalogues, out, min_particles=30):
 
 def main(argv=None):
     """Command line: one product per call (see the module docstring)."""
-    from ..cli import _checked_output, _Parser
+    from .common import Parser, checked_output
 
-    parser = _Parser(prog="python -m galsph.plots.clouds",
+    parser = Parser(prog="python -m galsph.plots.clouds",
                      description="The molecular cloud figures and table of thesis Section 6.2.")
     sub = parser.add_subparsers(dest="what", required=True)
     for name in ("fig6_7", "fig6_8"):
@@ -905,7 +905,7 @@ def main(argv=None):
         action.add_argument("--out", required=True, metavar="PNG or CSV")
     args = parser.parse_args(argv)
     what = args.what
-    _checked_output(parser, args.out, ".csv" if what.startswith("clumps_") else ".png")
+    checked_output(parser, args.out, ".csv" if what.startswith("clumps_") else ".png")
     checked_numbers(parser, [("--min-particles", args.min_particles, 1, False),
                              ("--extent", getattr(args, "extent", None), None, True),
                              ("--time", getattr(args, "time", None), 0, False),

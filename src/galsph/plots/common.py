@@ -1,11 +1,13 @@
 """What every figure module shares: a headless pyplot, the atomic PNG write with the figure's
 caption and provenance in its metadata, the atomic write of the CSV a figure plots, and the
-command lines' checks of their inputs and outputs (`input_errors`, `checked_output`,
-`checked_numbers`, `read_input`, `read_snapshot`/`check_snapshot`, `read_table`)."""
+command lines' parser and checks of their inputs and outputs (`Parser`, `input_errors`,
+`checked_output`, `checked_numbers`, `read_input`, `read_snapshot`/`check_snapshot`,
+`read_table`)."""
 import contextlib
 from pathlib import Path
 
 from .. import __version__
+from ..commandline import Parser, checked_output, finite_number  # noqa: F401 (re-exported)
 from ..errors import InputError
 from ..io import (DATASET_KINDS, atomic_write, command_line,  # noqa: F401 (re-exported)
                   describe_dataset, git_commit, read_csv, read_dataset,
@@ -26,6 +28,27 @@ def pyplot():
 
     plt.style.use(STYLE)
     return plt
+
+
+# the numbers CSV beside a figure (<figure>_numbers.csv): each number the thesis quotes, ours
+# beside it, both with the particle number they were found at
+NUMBER_COLUMNS = ["figure", "quantity", "thesis", "thesis_n", "galsph", "galsph_n", "units",
+                  "note"]
+
+
+def numbers_path(out):
+    """<figure>_numbers.csv beside the figure `out`."""
+    out = Path(out)
+    return out.with_name(out.stem + "_numbers.csv")
+
+
+def write_numbers(rows, out):
+    """Write rows of NUMBER_COLUMNS to the numbers CSV of figure `out`; returns the frame."""
+    import pandas as pd
+
+    frame = pd.DataFrame(rows, columns=NUMBER_COLUMNS)
+    write_csv(frame, numbers_path(out))
+    return frame
 
 
 def save_png(fig, path, title, description, dpi=None):
@@ -60,25 +83,26 @@ def input_errors(parser, prefix=""):
         parser.error(_one_line(f"{prefix}{err}"))
 
 
-def checked_output(parser, path, suffix, flag="--out"):
-    """`path` as a Path, once it is known to end in `suffix` and that a file can be created
-    there (a temporary file is made and removed); the parser's error otherwise."""
-    from ..cli import _checked_output
-
-    return _checked_output(parser, path, suffix, flag)
-
-
 def checked_numbers(parser, checks):
     """Each (flag, value or values, minimum, strict) must be finite and (strictly) above its
     minimum (None: no bound); the parser's error naming the first that is not. None values
     (an option not given) pass."""
-    from ..cli import _finite_number
-
     for flag, value, minimum, strict in checks:
         if value is None:
             continue
         for v in (value if isinstance(value, (list, tuple)) else [value]):
-            _finite_number(parser, flag, v if isinstance(v, int) else float(v), minimum, strict)
+            finite_number(parser, flag, v if isinstance(v, int) else float(v), minimum, strict)
+
+
+def labelled_paths(items, parser, flag):
+    """(label, path) of each LABEL=FILE item of option `flag`; the parser's error otherwise."""
+    out = []
+    for item in items:
+        if "=" not in item:
+            parser.error(f"{flag} {item}: expected LABEL=FILE")
+        label, path = item.split("=", 1)
+        out.append((label, path))
+    return out
 
 
 def read_input(flag, path, kind=None, variables=(), attrs=(), expected=None):

@@ -131,9 +131,9 @@ def plot_rings(table, profiles, out):
 
 
 def main(argv=None):
-    from ..cli import _Parser
+    from .common import Parser
 
-    parser = _Parser(prog="python -m galsph.plots.disk_rings", description=__doc__.split("\n")[0])
+    parser = Parser(prog="python -m galsph.plots.disk_rings", description=__doc__.split("\n")[0])
     parser.add_argument("--snapshots", nargs="+", required=True, metavar="SNAPSHOT.nc",
                         help="disk snapshots of any runs (the run is the snapshot's folder)")
     parser.add_argument("--out", required=True, metavar="PNG")

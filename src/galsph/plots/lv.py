@@ -30,9 +30,8 @@ import numpy as np
 import pandas as pd
 
 from ..analysis import lv
-from .ch5 import _write_numbers
 from .common import (checked_numbers, checked_output, input_errors, read_input, read_snapshot,
-                     pyplot as _plt, save_png as _save, write_csv as _write_csv)
+                     pyplot as _plt, save_png as _save, write_csv as _write_csv, write_numbers)
 
 # what the inputs must hold: a cloud catalogue with its members (--catalogue) and a disk
 # snapshot (--snapshot) to pair them by particle id
@@ -168,7 +167,7 @@ def figure(product, cat, snap, out, potential=None, survey=None, centre_deg=None
           f"N = {n_particles} particles (thesis {THESIS_N}). " + " ".join(notes))
     columns = ["clump", "l_deg", "v_lsr_kms", "distance_kpc", "mass_h2_msun", "x_kpc", "y_kpc"]
     _write_csv(plotted[columns], out.with_suffix(".csv"))
-    _write_numbers(number_rows(product, cat, table, sample, survey, centre_deg, l_range,
+    write_numbers(number_rows(product, cat, table, sample, survey, centre_deg, l_range,
                                n_particles), out)
     return plotted
 
@@ -212,9 +211,9 @@ def number_rows(product, cat, table, sample, survey, centre_deg, l_range, n_part
 
 def main(argv=None):
     """Command line: one figure per call (see the module docstring)."""
-    from ..cli import _Parser
+    from .common import Parser
 
-    parser = _Parser(prog="python -m galsph.plots.lv",
+    parser = Parser(prog="python -m galsph.plots.lv",
                      description="Longitude-velocity figures of thesis Section 5.4 and Fig 6.13.")
     sub = parser.add_subparsers(dest="what", required=True)
     for name, (_, _, text) in PRODUCTS.items():
