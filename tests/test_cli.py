@@ -36,7 +36,7 @@ def test_help():
     (["--resolution", "8.5"], "'8.5'"),
     (["--t-end", "0"], "--t-end 0"),
     (["--threads", "0"], "--threads 0"),
-    (["--epsilon", "2"], "epsilon=2"),  # refused by run_shocktube (InputError)
+    (["--epsilon", "2"], "--epsilon 2.0: XSPH epsilon"),  # refused by SPHParameters itself
 ])
 def test_bad_input_exits_2_with_one_line(tmp_path, change, named):
     result = galsph("shocktube", *RUN, *change, "--out", "out/run.nc", cwd=tmp_path)

@@ -353,7 +353,10 @@ def test_every_integer_option_refuses_negative(files, tmp_path, monkeypatch, cap
 
 
 @pytest.mark.parametrize("command, change, named", [
-    ("shocktube", ["--epsilon", "1.5"], "epsilon=1.5: XSPH epsilon must lie in [0, 1]"),
+    ("shocktube", ["--epsilon", "1.5"], "--epsilon 1.5: XSPH epsilon must lie in [0, 1]"),
+    ("disk", ["--beta", "-1"], "--beta -1.0: must be >= 0"),
+    ("disk", ["--force-factor", "0"], "--force-factor 0.0: must be > 0"),
+    ("disk", ["--limiter-levels", "0"], "--limiter-levels 0: must be >= 1"),
     ("shocktube", ["--epsilon", "-0.5"], "--epsilon -0.5"),
     ("disk", ["--t-end", "15"], "--t-end 15: must be a whole number of --snapshot-every 10"),
     ("disk", ["--temperature", "-10"], "--temperature -10"),

@@ -58,6 +58,10 @@ BAD = [
      "['disk']['runs'][0]['t_end']", "minimum"),
     ("{disk: {runs: [{name: a, ics: T50, temperature: 50, t_end: .nan, snapshot_every: 5}]}}",
      "['disk']['runs'][0]['t_end']", "nan"),
+    ("{disk: {runs: [{name: a, ics: T50, temperature: 50, t_end: 10, snapshot_every: 5, "
+     "sph: {beta: -1}}]}}", "['disk']['runs'][0]['sph']['beta']", "minimum"),
+    ("{disk: {runs: [{name: a, ics: T50, temperature: 50, t_end: 10, snapshot_every: 5, "
+     "sph: {gamma: 2}}]}}", "'gamma' was unexpected", "Additional properties"),
     ("{ics: {sets: [{name: a, n: 0, temperature: 50}]}}", "['ics']['sets'][0]['n']", "minimum"),
     ("{ics: {sets: [{name: a, n: many, temperature: 50}]}}", "['ics']['sets'][0]['n']",
      "not of type"),

@@ -12,8 +12,9 @@ import sys
 from pathlib import Path
 
 from galsph import __version__
-from galsph.commandline import (Parser, checked_out_dir, checked_output, finite_number,
-                                probe)
+from galsph.commandline import (Parser, add_parameter_options, check_parameters, checked_out_dir,
+                                checked_output, finite_number, probe)
+from galsph.sph.parameters import SPHParameters
 
 log = logging.getLogger("galsph")
 
@@ -68,14 +69,9 @@ def _add_long_run_options(p):
 # --- shocktube: thesis Section 2.3 --------------------------------------------------------------
 
 _SHOCKTUBE_REQUIRED = ("scheme", "lattice", "eos", "v0", "resolution", "t_end", "out")
-# the optional numbers of the SPH options: name -> (minimum, strict); --epsilon > 1 is refused
-# by SPHParameters (as epsilon=..., before the run starts)
-_SHOCKTUBE_BOUNDS = {"alpha": (0.0, False), "beta": (0.0, False), "epsilon": (0.0, False),
-                     "source_factor": (0.0, False),
-                     "alpha_init": (0.0, False), "alpha_star": (0.0, False),
-                     "courant": (0.0, True), "force_factor": (0.0, True),
-                     "half_width": (0.0, True),
-                     "min_neighbours": (0, False)}
+# the SPH options of a shock tube (SPHParameters fields; unset: the thesis's values)
+_SHOCKTUBE_SPH = ("alpha", "beta", "epsilon", "source_factor", "alpha_init", "alpha_star",
+                  "integrator", "timestepping", "courant", "force_factor", "min_neighbours")
 
 
 def _half_length(text):
@@ -110,23 +106,9 @@ def _add_shocktube(subparsers):
     run.add_argument("--t-end", type=float, metavar="T", help="end time (code units)")
     run.add_argument("--out", metavar="FILE.nc", help="output netCDF snapshot")
     sph = p.add_argument_group("SPH options (default: the thesis values)")
-    sph.add_argument("--alpha", type=float, metavar="A", help="viscosity alpha of sph and xsph")
-    sph.add_argument("--beta", type=float, metavar="B", help="viscosity beta (default 2 alpha)")
-    sph.add_argument("--epsilon", type=float, metavar="E", help="XSPH parameter (eq 2.13)")
-    sph.add_argument("--source-factor", type=float, metavar="F",
-                     help="factor on the alpha source term (eq 2.12, Table 2.2)")
-    sph.add_argument("--alpha-init", type=float, metavar="A",
-                     help="initial alpha of asph and axsph (default alpha*)")
-    sph.add_argument("--alpha-star", type=float, metavar="A",
-                     help="alpha* that the switch decays to (eq 2.12, default 0.1)")
-    sph.add_argument("--integrator", choices=["rk2", "leapfrog"])
-    sph.add_argument("--timestepping", choices=["individual", "global"])
-    sph.add_argument("--courant", type=float, metavar="C", help="Courant factor")
-    sph.add_argument("--force-factor", type=float, metavar="F",
-                     help="factor f of the force criterion dt = f sqrt(h/|a|) (default 0.25)")
-    sph.add_argument("--min-neighbours", type=int, metavar="N",
-                     help="neighbour-number floor: h never holds fewer than N neighbours "
-                     "(default 30; 0: eq 2.7 alone)")
+    add_parameter_options(sph, SPHParameters, _SHOCKTUBE_SPH, help={
+        "min_neighbours": "neighbour-number floor: h never holds fewer than N neighbours "
+                          "(default 30 here; 0: eq 2.7 alone)"})
     box = p.add_argument_group("box and physics")
     box.add_argument("--half-length", type=_half_length, metavar="L|auto",
                      help="the box is -L < x < L (default 4, the thesis's); 'auto': the "
@@ -172,7 +154,8 @@ def _run_shocktube(args):
     if not (math.isfinite(args.t_end) and args.t_end > 0):
         p.error(f"--t-end {args.t_end}: must be a finite number > 0")
     finite_number(p, "--checkpoint-every", args.checkpoint_every, 0.0)
-    _optional_numbers(p, args, _SHOCKTUBE_BOUNDS)
+    check_parameters(p, SPHParameters, args, _SHOCKTUBE_SPH)
+    _optional_numbers(p, args, {"half_width": (0.0, True)})
     if args.history is None and args.on_guard == "record":
         p.error("--on-guard record: needs --history (the guard is recorded there)")
     if args.history is not None and args.checkpoint_dir is not None:
@@ -844,6 +827,12 @@ def _run_mass_loading(args):
 
 # --- disk: thesis Sections 4.5-4.6 and 6.1 --------------------------------------------------------
 
+# the SPH options of a disk run (SPHParameters fields; config disk.runs[].sph)
+_DISK_SPH = ("integrator", "alpha", "beta", "courant", "force_factor", "force_criterion",
+             "signal_speed", "timestepping", "min_neighbours", "h_tolerance", "limiter_levels",
+             "wake_up")
+
+
 def _add_disk(subparsers):
     p = subparsers.add_parser(
         "disk",
@@ -862,18 +851,19 @@ def _add_disk(subparsers):
     p.add_argument("--snapshot-every", type=float, default=10.0, metavar="MYR",
                    help="snapshot interval (Myr, default 10); t-end must be a multiple")
     p.add_argument("--out-dir", required=True, metavar="DIR", help="output folder")
-    p.add_argument("--integrator", choices=["rk2", "leapfrog"],
-                   help="time integrator (default leapfrog)")
-    p.add_argument("--alpha", type=float, metavar="A", help="viscosity alpha (default 1)")
-    p.add_argument("--courant", type=float, metavar="C", help="Courant factor (default 0.3)")
-    p.add_argument("--force-criterion", choices=["total", "hydro"],
-                   help="acceleration in the step criterion 0.25 sqrt(h/|a|): the SPH one alone "
-                   "(hydro, default: the galactic field does not set the step, about 30%% fewer "
-                   "updates) or SPH + field (total; benchmarks/2026-12-18-amd-epyc-2vcpu/)")
-    p.add_argument("--signal-speed", choices=["phantom", "monaghan1989"],
-                   help="signal speed of the Courant condition: c + beta max|mu| (phantom, "
-                   "default) or c + h|div v| + 1.2 (alpha c + beta max|mu|) (monaghan1989, "
-                   "the engine's default elsewhere; benchmarks/2026-12-18-signal-speed/)")
+    sph = p.add_argument_group("SPH options (config disk.runs[].sph; default: the engine's, "
+                               "but for those that say otherwise here)")
+    add_parameter_options(sph, SPHParameters, _DISK_SPH, help={
+        "integrator": "time integrator (default leapfrog here)",
+        "alpha": "viscosity alpha (default 1)",
+        "force_criterion": "acceleration in the step criterion 0.25 sqrt(h/|a|): the SPH one "
+                           "alone (hydro, default here: the galactic field does not set the "
+                           "step, about 30% fewer updates) or SPH + field (total; "
+                           "benchmarks/2026-12-18-amd-epyc-2vcpu/)",
+        "signal_speed": "signal speed of the Courant condition: c + beta max|mu| (phantom, "
+                        "default here) or c + h|div v| + 1.2 (alpha c + beta max|mu|) "
+                        "(monaghan1989, the engine's default elsewhere; "
+                        "benchmarks/2026-12-18-signal-speed/)"})
     p.add_argument("--self-gravity", action="store_true",
                    help="the gas's own gravity (Barnes-Hut tree, softened by each particle's h; "
                    "thesis Section 7.2) besides the galactic potential")
@@ -901,8 +891,8 @@ def _run_disk(args):
     finite_number(p, "--t-end", args.t_end, 0.0)
     finite_number(p, "--snapshot-every", args.snapshot_every, 0.0)
     finite_number(p, "--checkpoint-every", args.checkpoint_every, 0.0)
-    _optional_numbers(p, args, {"alpha": (0.0, False), "courant": (0.0, True),
-                                "sink_density": (0.0, True), "sink_radius": (0.0, True),
+    sph_options = check_parameters(p, SPHParameters, args, _DISK_SPH)
+    _optional_numbers(p, args, {"sink_density": (0.0, True), "sink_radius": (0.0, True),
                                 "disk_mass": (0.0, True)})
     if args.sink_density is not None and not args.self_gravity:
         p.error("--sink-density needs --self-gravity")
@@ -931,9 +921,7 @@ def _run_disk(args):
     try:
         paths = run_disk(ics, out_dir, args.t_end, snapshot_every=args.snapshot_every,
                          temperature=args.temperature, two_phase=args.two_phase,
-                         integrator=args.integrator, alpha=args.alpha, courant=args.courant,
-                         force_criterion=args.force_criterion,
-                         signal_speed=args.signal_speed,
+                         **sph_options,
                          gravitational_constant=units.G if args.self_gravity else None,
                          gravity_theta=args.gravity_theta,
                          disk_mass=args.disk_mass, sink_density_cm3=args.sink_density,

@@ -228,6 +228,10 @@ def disk_options(run):
                        f"--sink-radius {run['sink_radius_pc']}")
     if "disk_mass" in run:
         options.append(f"--disk-mass {run['disk_mass']}")
+    for key, value in (run.get("sph") or {}).items():
+        flag = "--" + key.replace("_", "-")
+        options.append((flag if value else f"--no-{flag[2:]}") if isinstance(value, bool)
+                       else f"{flag} {value}")
     return " ".join(options)
 
 

@@ -119,6 +119,24 @@ properties:
             sink_density_cm3: {type: number, exclusiveMinimum: 0, description: "with self_gravity: gas denser than this (H cm^-3) may form sink particles (galsph disk --sink-density)"}
             sink_radius_pc: {type: number, exclusiveMinimum: 0, description: "the sinks' accretion radius (pc), with sink_density_cm3"}
             disk_mass: {type: number, exclusiveMinimum: 0, description: "rescale the particle masses to this total (Msun; galsph disk --disk-mass)"}
+            sph:
+              description: >
+                SPH parameters of the run (galsph disk --alpha, --beta, ...; the engine's
+                SPHParameters, whose docstring says what each is); unset: galsph disk's defaults
+              type: object
+              additionalProperties: false
+              properties:
+                alpha: {type: number, minimum: 0}
+                beta: {type: number, minimum: 0}
+                courant: {type: number, exclusiveMinimum: 0}
+                force_factor: {type: number, exclusiveMinimum: 0}
+                force_criterion: {enum: [total, hydro]}
+                signal_speed: {enum: [monaghan1989, phantom]}
+                timestepping: {enum: [individual, global]}
+                min_neighbours: {type: integer, minimum: 0}
+                h_tolerance: {type: number, exclusiveMinimum: 0}
+                limiter_levels: {type: integer, minimum: 1}
+                wake_up: {type: boolean}
           dependentRequired:
             sink_radius_pc: [sink_density_cm3]
           dependentSchemas:

@@ -8,6 +8,7 @@ The four schemes of thesis Section 2.3 are combinations of two switches:
     axsph  both
 """
 from dataclasses import asdict, dataclass, fields
+from typing import ClassVar
 
 import numpy as np
 
@@ -24,18 +25,19 @@ SIGNAL_SPEEDS = ("monaghan1989", "phantom")
 class SPHParameters:
     """Everything the engine needs besides the particles, the box and the external force.
 
-    Attributes (thesis defaults):
+    Attributes (the defaults are the thesis's; the command-line options of `galsph shocktube`
+    and `galsph disk` are generated from these lines, galsph.commandline):
       ndim            1, 2 or 3 (kernel normalisation, h-rho relation)
       scheme          sph | xsph | asph | axsph
       eos             isothermal (P = c_s^2 rho, per-particle c_s) | adiabatic (P = (gamma-1) rho u)
       gamma           adiabatic index (5/3)
-      alpha           viscosity alpha of the constant-alpha schemes (1)
-      beta            von Neumann-Richtmyer beta; None means beta = 2 alpha pairwise (Section 2.2)
-      alpha_star      alpha* of eq 2.12, the value alpha decays to (0.1)
-      alpha_init      initial alpha of the variable schemes; None means alpha_star (Section 2.3)
-      c1              decay constant C1 of eq 2.12 (0.2)
+      alpha           viscosity alpha of the constant-alpha schemes
+      beta            von Neumann-Richtmyer beta; unset (None): beta = 2 alpha pairwise (Sect 2.2)
+      alpha_star      alpha* of eq 2.12, the value alpha decays to
+      alpha_init      initial alpha of the variable schemes; unset (None): alpha_star (Sect 2.3)
+      c1              decay constant C1 of eq 2.12
       source_factor   multiplies the source term max(-div v, 0) of eq 2.12 (Table 2.2: 1-10)
-      epsilon         XSPH epsilon of eq 2.13 for xsph/axsph (0.5, Monaghan 1989)
+      epsilon         XSPH epsilon of eq 2.13 for xsph/axsph (0.5: Monaghan 1989)
       pressure_switch pressure only where div v <= 0 (Section 3.2.2)
       external_pressure  constant pressure P_ext on the gas, entering as P - P_ext (the
                       constant-pressure boundaries of Section 3.2.1; 0: none)
@@ -84,6 +86,11 @@ class SPHParameters:
       sink_softening  the sinks' gravitational softening length (None: r_acc/2, Newtonian
                       beyond r_acc)
     """
+
+    # the allowed values of the fields that take a name (command-line choices)
+    CHOICES: ClassVar[dict] = {"scheme": tuple(SCHEMES), "eos": EOS_KINDS,
+                               "signal_speed": SIGNAL_SPEEDS, "force_criterion": FORCE_CRITERIA,
+                               "integrator": INTEGRATORS, "timestepping": TIMESTEPPING}
 
     ndim: int = 3
     scheme: str = "sph"
