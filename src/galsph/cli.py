@@ -13,7 +13,7 @@ from pathlib import Path
 
 from galsph import __version__
 from galsph.commandline import (Parser, add_parameter_options, check_parameters, checked_out_dir,
-                                checked_output, finite_number, probe)
+                                checked_output, finite_number, input_errors, probe)
 from galsph.sph.parameters import SPHParameters
 
 log = logging.getLogger("galsph")
@@ -255,7 +255,6 @@ def _run_chapter2(args):
         p.error(f"--resolution {args.resolution}: must be an integer >= 2")
     out = checked_output(p, args.out, ".csv" if args.product in tables else ".png")
 
-    from galsph.errors import InputError
     from galsph.experiments import chapter2
     from galsph.io import write_csv
 
@@ -263,7 +262,7 @@ def _run_chapter2(args):
                  for f in args.snapshots]
     histories = [_read_input(p, "--histories", f, chapter2.read_history)
                  for f in args.histories]
-    try:
+    with input_errors(p):
         if args.product in tables:
             if args.product == "penetration_calibration":
                 frames = {"": chapter2.free_streaming_calibration(histories, args.resolution),
@@ -280,8 +279,6 @@ def _run_chapter2(args):
                        "ch2_speed_accuracy": {"window": args.window},
                        "ch2_courant": {"window": args.window}}.get(args.product, {})
             fig, frames = FIGURES[args.product](snapshots, histories, **options)
-    except InputError as err:
-        p.error(str(err))
     if fig is not None:
         save_figure(fig, out)
     for name, frame in frames.items():
@@ -376,7 +373,6 @@ def _run_settle(args):
     _set_threads(p, args.threads)
     out = checked_output(p, args.out)
 
-    from galsph.errors import InputError
     from galsph.experiments.settle import run_settle
     from galsph.io import write_dataset
     from galsph.potentials import named_potential
@@ -386,15 +382,13 @@ def _run_settle(args):
         potential["halo"] = args.halo
     if args.n_arms is not None:
         potential["n_arms"] = args.n_arms
-    try:
+    with input_errors(p):
         options = {} if args.switch_on is None else {"switch_on": args.switch_on}
         ds = run_settle(args.n, seed=args.seed, t_settle=args.t_settle,
                         spiral_ramp=args.spiral_ramp, dt=args.dt, **options,
                         r_in=args.r_in, r_out=args.r_out, potential=potential,
                         threads=args.threads,
                         progress=sys.stderr.isatty() if args.progress is None else args.progress)
-    except InputError as err:
-        p.error(str(err))
     write_dataset(ds, out)
     log.info("wrote %s (%d particles settled for %.1f Myr)", out, args.n, ds.attrs["t_settle"])
     return 0
@@ -472,14 +466,12 @@ def _run_ics(args):
         check_settled(settled)
     except InputError as err:
         p.error(f"--settled {args.settled}: {err}".replace("\n", " "))
-    try:
+    with input_errors(p):
         ds = make_disk_ics(settled, seed=args.seed, temperature=args.temperature,
                            two_phase=args.two_phase, cold_temperature=args.cold_temperature,
                            warm_temperature=args.warm_temperature, disk_mass=args.disk_mass,
                            scale_height=args.scale_height, dispersion=args.dispersion,
                            threads=args.threads)
-    except InputError as err:
-        p.error(str(err))
     write_dataset(ds, out)
     log.info("wrote %s (%d particles)", out, ds.sizes["particle"])
     return 0
@@ -743,7 +735,6 @@ def _run_dispersion(args):
     import numpy as np
     import pandas as pd
 
-    from galsph.errors import InputError
     from galsph.experiments.chapter3 import measure_dispersion, read_snapshot
     from galsph.io import write_csv
 
@@ -752,13 +743,11 @@ def _run_dispersion(args):
     angles = (np.arange(0.0, 360.0 - 1e-9, args.los_step) if args.los_step is not None
               else ())
     sizes = np.logspace(np.log10(args.size_min), np.log10(args.size_max), args.n_sizes)
-    try:
+    with input_errors(p):
         table = pd.concat([measure_dispersion(initial, snapshots, sizes, angles,
                                               args.max_regions, args.min_particles, rule,
                                               args.tolerance)
                            for rule in dict.fromkeys(args.selection)], ignore_index=True)
-    except InputError as err:
-        p.error(str(err))
     write_csv(table, out)
     log.info("wrote %s (%d rows)", out, len(table))
     return 0
@@ -810,16 +799,13 @@ def _run_mass_loading(args):
 
     import numpy as np
 
-    from galsph.errors import InputError
     from galsph.experiments.chapter3 import mass_loading_table
     from galsph.io import write_csv
 
     sizes = np.logspace(np.log10(args.size_min), np.log10(args.size_max), args.n_sizes)
-    try:
+    with input_errors(p):
         table = mass_loading_table(args.distribution, args.n, range(1, args.seeds + 1),
                                    args.cell, sizes, args.max_regions, args.min_particles)
-    except InputError as err:
-        p.error(str(err))
     write_csv(table, out)
     log.info("wrote %s", out)
     return 0
@@ -1031,7 +1017,6 @@ def _add_h2_model_options(p, factor=True):
 
 def _h2_parameters(p, args, factor):
     from galsph.chem.h2 import H2Parameters
-    from galsph.errors import InputError
 
     values = {"dust": args.dust, "photodissociation_factor": factor}
     for name, strict in (("recombination_efficiency", False), ("zeta_cr", False),
@@ -1040,10 +1025,8 @@ def _h2_parameters(p, args, factor):
         if value is not None:
             finite_number(p, "--" + name.replace("_", "-"), value, 0.0, strict=strict)
             values[name] = value
-    try:
+    with input_errors(p):
         return H2Parameters(**values)
-    except InputError as err:
-        p.error(str(err))
 
 
 def _add_h2(subparsers):
@@ -1113,16 +1096,13 @@ def _run_h2(args):
     params = _h2_parameters(p, args, args.photodissociation_factor)
     _set_threads(p, args.threads)
 
-    from galsph.errors import InputError
     from galsph.experiments.h2 import check_series, post_process, snapshot_series
     from galsph.io import write_dataset
 
-    try:
+    with input_errors(p):
         series = snapshot_series(args.run_dir)
-    except InputError as err:
-        p.error(str(err))
     _read_input(p, "--run-dir", series, check_series)  # every snapshot, before computing
-    try:
+    with input_errors(p):
         ds = post_process(args.run_dir, args.disk_mass_factor, args.photodissociation_factor,
                           params=params, column=args.column, column_time=args.column_time,
                           substeps=args.substeps, scale_height_cell=args.scale_height_cell,
@@ -1130,8 +1110,6 @@ def _run_h2(args):
                           scale_height_min_particles=args.scale_height_min_particles,
                           initial=args.initial, progress=sys.stderr.isatty()
                           if args.progress is None else args.progress)
-    except InputError as err:
-        p.error(str(err))
     write_dataset(ds, out)
     log.info("wrote %s", out)
     return 0
@@ -1183,17 +1161,14 @@ def _run_h2_parcel(args):
         finite_number(p, "--" + flag.replace("_", "-"), getattr(args, flag), 0.0)
     params = _h2_parameters(p, args, args.photodissociation_factor)
 
-    from galsph.errors import InputError
     from galsph.experiments.h2 import run_parcel
     from galsph.io import write_dataset
 
-    try:
+    with input_errors(p):
         ds = run_parcel(args.n_p, args.temperature, args.t_end, args.column,
                         column_length_pc=args.column_length, n0=args.n0, v0=args.v0,
                         params=params, output_every=args.output_every, step=args.step,
                         method=args.method, reference=args.reference)
-    except InputError as err:
-        p.error(str(err))
     write_dataset(ds, out)
     log.info("wrote %s", out)
     return 0
@@ -1286,13 +1261,11 @@ def _run_clumps(args):
         if Path(path).absolute() in written:
             p.error(f"--out {args.out}: would overwrite the {name} input {path}")
     snapshot = _read_input(p, flag, snap, read_snapshot)
-    try:
+    with input_errors(p):
         ds = cloud_catalogue(h2, snapshot, args.method, time_myr=args.time,
                              extent=tuple(args.extent), cell_pc=args.cell_pc,
                              threshold=args.threshold, connectivity=args.connectivity,
                              rule=args.rule)
-    except InputError as err:
-        p.error(str(err))
     write_dataset(ds, out)
     csv = out.with_suffix(".csv")
     write_csv(catalogue_table(ds), csv)

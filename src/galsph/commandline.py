@@ -4,11 +4,27 @@ computed (`galsph ...` in galsph.cli, `python -m galsph.plots.*`, `python -m gal
 the options of a parameter dataclass (e.g. SPHParameters) generated from its fields, so that a
 parameter is documented and checked in one place."""
 import argparse
+import contextlib
 import dataclasses
 import math
 import re
 import types
 from pathlib import Path
+
+
+def _one_line(text):
+    return " ".join(str(text).split())
+
+
+@contextlib.contextmanager
+def input_errors(parser, prefix=""):
+    """Run the block; an InputError raised in it becomes the parser's one-line error (exit 2)."""
+    from .errors import InputError
+
+    try:
+        yield
+    except InputError as err:
+        parser.error(_one_line(f"{prefix}{err}"))
 
 
 class Parser(argparse.ArgumentParser):

@@ -3,11 +3,11 @@ caption and provenance in its metadata, the atomic write of the CSV a figure plo
 command lines' parser and checks of their inputs and outputs (`Parser`, `input_errors`,
 `checked_output`, `checked_numbers`, `read_input`, `read_snapshot`/`check_snapshot`,
 `read_table`)."""
-import contextlib
 from pathlib import Path
 
 from .. import __version__
-from ..commandline import Parser, checked_output, finite_number  # noqa: F401 (re-exported)
+from ..commandline import (Parser, checked_output, finite_number,  # noqa: F401 (re-exported)
+                           input_errors)
 from ..errors import InputError
 from ..io import (DATASET_KINDS, atomic_write, command_line,  # noqa: F401 (re-exported)
                   describe_dataset, git_commit, read_csv, read_dataset,
@@ -69,19 +69,6 @@ def save_png(fig, path, title, description, dpi=None):
 # --- the command lines' checks of their inputs and outputs ---------------------------------------
 # Every figure and table command checks what it reads and where it writes before it computes:
 # bad input is one line on stderr ("galsph: error: ..."), exit status 2, and nothing written.
-
-def _one_line(text):
-    return " ".join(str(text).split())
-
-
-@contextlib.contextmanager
-def input_errors(parser, prefix=""):
-    """Run the block; an InputError raised in it becomes the parser's one-line error (exit 2)."""
-    try:
-        yield
-    except InputError as err:
-        parser.error(_one_line(f"{prefix}{err}"))
-
 
 def checked_numbers(parser, checks):
     """Each (flag, value or values, minimum, strict) must be finite and (strictly) above its
