@@ -719,16 +719,17 @@ def ch3_mass_loading(mass_loading, dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_
 
 
 def ch3_convergence(dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX, **_):
-    """Slope against N at each scene's measurement time (mean over seeds, bars: their scatter,
-    or the fit error for one seed; dashes: the thesis's alpha), the local slope of sigma(r)
-    against r / h (what depends on r / h at every N is the kernel's, not the gas's), and the
-    slope against time, for every scene run at more than one N.  Seeds are grouped by the N
+    """Slope against N at each scene's measurement time, one panel per scene (mean over seeds,
+    bars: their scatter, or the fit error for one seed; dashes: the thesis's alpha), the local
+    slope of sigma(r) against r / h (what depends on r / h at every N is the kernel's, not the
+    gas's), and the slope against time, for every scene run at more than one N.  Seeds are grouped by the N
     asked for (`n_nominal`: the particle number to 2 significant digits; clumps give each seed
     a slightly different count).  The local slopes and the slope against time are the energy
     rule's; the slope against N is drawn for every shocked-gas rule the tables hold (energy
     solid, the others open markers: RULE_STYLE).  The CSV holds every run's fit (`kind` fit,
     one row per rule: `selection`) and local slopes (`kind` local)."""
     plt = _plt()
+    from matplotlib.ticker import NullFormatter
 
     thesis = {r[0]: r[6] for r in TABLE_3_1}
     rows, local = [], []
@@ -757,14 +758,22 @@ def ch3_convergence(dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX, **_):
                                              "fit_points", "fit_lo", "fit_hi", "t_measure",
                                              "alpha_thesis"])
     frame = every_rule[every_rule.selection == SELECTION_ORDER[0]]
-    fig, axes = plt.subplots(1, 3, figsize=(14, 4))
     multi = frame.groupby("scene").n_nominal.nunique()
+    scenes = [r[0] for r in TABLE_3_1 if r[0] in multi[multi > 1].index]
+    scenes += sorted(set(multi[multi > 1].index) - set(scenes))
+    ncols = 4
+    nrows = max(1, -(-len(scenes) // ncols)) + 1
+    fig = plt.figure(figsize=(3.4 * ncols, 2.6 * nrows), layout="constrained")
+    grid = fig.add_gridspec(nrows, ncols)
     at_measure = every_rule[np.isclose(every_rule.time, every_rule.t_measure)]
     local = pd.concat(local, ignore_index=True) if local else pd.DataFrame(
         columns=["scene", "seed", "n_nominal", "size", "r_over_h", "slope"])
     nmax = frame.n_nominal.max()
-    for k, scene in enumerate(multi[multi > 1].index):
-        color = f"C{k}"
+    ax_local = fig.add_subplot(grid[nrows - 1, :ncols // 2])
+    ax_time = fig.add_subplot(grid[nrows - 1, ncols // 2:])
+    for k, scene in enumerate(scenes):
+        ax = fig.add_subplot(grid[k // ncols, k % ncols])
+        color = f"C{k % 10}"
         for rule in SELECTION_ORDER:
             g = at_measure[(at_measure.scene == scene) & (at_measure.selection == rule)]
             if g.empty:
@@ -773,36 +782,44 @@ def ch3_convergence(dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX, **_):
             mean, spread = g.slope.mean(), g.slope.std(ddof=1)
             spread = spread.where(g.seed.nunique() > 1, g.fit_error.mean())
             primary = rule == SELECTION_ORDER[0]
-            axes[0].errorbar(mean.index, mean.values, spread.values, capsize=2,
-                             marker=RULE_STYLE[rule][1], ls=RULE_STYLE[rule][0],
-                             label=scene if primary else f"{scene} ({rule})", color=color,
-                             mfc=color if primary else "none")
+            ax.errorbar(mean.index, mean.values, spread.values, capsize=2,
+                        marker=RULE_STYLE[rule][1], ls=RULE_STYLE[rule][0], label=rule,
+                        color=color, mfc=color if primary else "none")
         if scene in thesis:
-            axes[0].axhline(thesis[scene], color=color, ls="--", lw=0.8)
+            ax.axhline(thesis[scene], color="0.3", ls="--", lw=0.8, label="thesis")
+        ax.set_xscale("log")
+        ns = sorted(at_measure[at_measure.scene == scene].n_nominal.unique())
+        ax.set_xticks(ns, [f"{n:.2g}" for n in ns])
+        ax.xaxis.set_minor_formatter(NullFormatter())
+        ax.set_title(scene, fontsize=8)
+        ax.tick_params(labelsize=6)
+        if k % ncols == 0:
+            ax.set_ylabel(r"slope $\alpha$", fontsize=7)
+        if k == 0:
+            ax.legend(fontsize=5)
+        largest = frame[frame.scene == scene].n_nominal.max()
         for n, g in local[local.scene == scene].groupby("n_nominal"):
             m = g.groupby("size")[["r_over_h", "slope"]].mean()
-            axes[1].plot(m.r_over_h, m.slope, marker=".", color=color,
-                         alpha=0.3 + 0.7 * n / nmax, label=f"{scene} N={n:.2g}")
+            ax_local.plot(m.r_over_h, m.slope, marker=".", ms=2, lw=0.6, color=color,
+                          alpha=0.3 + 0.7 * n / nmax, label=scene if n == largest else None)
         first = frame[(frame.scene == scene) & (frame.seed == frame.seed.min())]
         for n, g in first.groupby("n_nominal"):
             g = g.sort_values("time")
-            axes[2].plot(g.time, g.slope, marker="o", color=color,
-                         alpha=0.3 + 0.7 * n / nmax, label=f"{scene} N={n:.2g}")
-    axes[0].set_xscale("log")
-    axes[0].set_xlabel("N particles")
-    axes[0].set_ylabel(r"slope $\alpha$ at the measurement time")
-    axes[1].set_xscale("log")
-    axes[1].axvline(fit_min_h, color="0.5", lw=0.8)
-    axes[1].axhline(FLAT_SLOPE, color="0.5", lw=0.8, ls=":")
-    axes[1].set_xlabel("r / h of the shocked gas")
-    axes[1].set_ylabel(r"local slope d ln $\sigma$ / d ln r")
-    axes[2].set_xlabel("time")
-    axes[2].set_ylabel(r"slope $\alpha$")
-    for ax in axes:
-        ax.legend(fontsize=5)
-    fig.suptitle("Chapter 3 convergence (galsph): slope of sigma(r) against N, local slope "
-                 "against r/h, slope against time", fontsize=9)
-    fig.tight_layout()
+            ax_time.plot(g.time, g.slope, marker="o", ms=3, lw=0.6, color=color,
+                         alpha=0.3 + 0.7 * n / nmax, label=scene if n == largest else None)
+    ax_local.set_xscale("log")
+    ax_local.axvline(fit_min_h, color="0.5", lw=0.8)
+    ax_local.axhline(FLAT_SLOPE, color="0.5", lw=0.8, ls=":")
+    ax_local.set_xlabel("r / h of the shocked gas (energy rule; paler: smaller N)", fontsize=7)
+    ax_local.set_ylabel(r"local slope d ln $\sigma$ / d ln r", fontsize=7)
+    ax_time.set_xlabel("time (energy rule; paler: smaller N)", fontsize=7)
+    ax_time.set_ylabel(r"slope $\alpha$", fontsize=7)
+    for ax in (ax_local, ax_time):
+        ax.tick_params(labelsize=6)
+        ax.legend(fontsize=5, ncols=2)
+    fig.suptitle("Chapter 3 convergence (galsph): slope of sigma(r) against N per scene and "
+                 "shocked-gas rule (dashes: the thesis), local slope against r/h, slope "
+                 "against time", fontsize=9)
     out = pd.concat([every_rule, local], ignore_index=True)
     return fig, out, "galsph convergence chart (no thesis figure); N as listed in the CSV"
 
