@@ -2,6 +2,8 @@
 and `galsph disk` are generated from SPHParameters, typed by its fields, refused by its own
 checks, and reach a disk run from the command line and from the workflow's config."""
 import dataclasses
+import subprocess
+import sys
 
 import pytest
 import yaml
@@ -22,6 +24,14 @@ def test_every_sph_parameter_is_documented():
     texts = parameter_help(SPHParameters)
     assert set(texts) == {f.name for f in dataclasses.fields(SPHParameters)}
     assert texts["integrator"] == "rk2 (thesis, midpoint) | leapfrog (kick-drift-kick)"
+
+
+def test_the_command_line_reads_the_parameters_without_loading_the_engine():
+    """`galsph --help` builds every option, SPHParameters' included, without numba."""
+    code = ("import sys, galsph.cli; "
+            "print(sorted(m for m in ('numba', 'galsph.sph.integrator') if m in sys.modules))")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert done.returncode == 0 and done.stdout.strip() == "[]", done.stdout + done.stderr
 
 
 def test_generated_options_are_typed_and_unset_options_are_none():
