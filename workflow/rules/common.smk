@@ -229,7 +229,7 @@ def disk_options(run):
     if "disk_mass" in run:
         options.append(f"--disk-mass {run['disk_mass']}")
     for key, value in (run.get("sph") or {}).items():
-        flag = "--" + key.replace("_", "-")
+        flag = f"--{key.replace('_', '-')}"
         options.append((flag if value else f"--no-{flag[2:]}") if isinstance(value, bool)
                        else f"{flag} {value}")
     return " ".join(options)
