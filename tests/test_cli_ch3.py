@@ -33,3 +33,22 @@ def test_dispersion_needs_a_finished_run(tmp_path):
                             timeout=120)
     assert result.returncode == 2 and "t0.000.nc" in result.stderr
     assert not (tmp_path / "d.csv").exists()
+
+
+def test_the_selection_rules_are_listed_once():
+    """`galsph dispersion --selection` and the config schema offer exactly the rules of
+    shocked_gas (they are written out there so that `galsph --help` loads no engine), and the
+    workflow's default measures them all, the figures' rule first."""
+    import yaml
+
+    from galsph import cli
+    from galsph.experiments.chapter3 import SELECTIONS
+
+    args = cli.build_parser().parse_args(["dispersion", "--run-dir", "r", "--out", "o.csv"])
+    action = next(a for a in args.parser._actions if a.dest == "selection")
+    assert set(action.choices) == set(SELECTIONS) and action.default == [SELECTIONS[0]]
+    schema = yaml.safe_load((Path(__file__).parents[1] / "workflow" / "schemas"
+                             / "config.schema.yaml").read_text())
+    rule = schema["properties"]["chapter3"]["properties"]["dispersion"]["properties"]["selections"]
+    assert set(rule["items"]["enum"]) == set(SELECTIONS)
+    assert tuple(rule["default"]) == SELECTIONS

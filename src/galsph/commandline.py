@@ -134,7 +134,8 @@ def add_parameter_options(group, cls, names, help=None):
 
 def check_parameters(parser, cls, args, names):
     """The parser's one-line error unless the options `names` that were given are finite where
-    they are numbers and accepted by `cls` itself (its own checks of each value), before
+    they are numbers and accepted by `cls` itself (its own checks of each value, whose error
+    names the refused field as `field` and the reason as `why`, like SPHParameters'), before
     anything runs; returns {name: value} of those given."""
     given = {n: getattr(args, n) for n in names if getattr(args, n) is not None}
     for name, value in given.items():
@@ -143,8 +144,8 @@ def check_parameters(parser, cls, args, names):
     try:
         cls(**given)
     except (TypeError, ValueError) as err:
-        m = re.match(r"^(\w+)=[^:]*: (.*)$", str(err))
-        if m and m.group(1) in given:
-            parser.error(f"--{m.group(1).replace('_', '-')} {given[m.group(1)]}: {m.group(2)}")
+        field = getattr(err, "field", None)  # which value the class refused, where it says
+        if field in given:
+            parser.error(f"--{field.replace('_', '-')} {given[field]}: {err.why}")
         parser.error(str(err))
     return given

@@ -341,7 +341,8 @@ def thesis_particles(scene):
 
 
 SHOCK_TOLERANCE = 0.1
-SELECTIONS = ("energy", "density", "dense")
+# the rules of `shocked_gas`, the default (what the figures and Table 3.1's alpha_ours use) first
+SELECTIONS = ("energy", "dense", "density")
 # what measure_dispersion reads from every snapshot of a run (t = 0 included)
 SNAPSHOT_KIND = "a Chapter 3 snapshot (galsph ch3-run)"
 SNAPSHOT_VARIABLES = ("particle", "x", "y", "z", "vx", "vy", "vz", "mass", "rho", "h")

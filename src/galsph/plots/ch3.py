@@ -15,7 +15,7 @@ Slopes (`run_slope`): sigma of v_x against size at the scene's measurement time,
 the shocked gas (smaller regions are not resolved) to the size where sigma levels off, at most
 `fit_max`, and not past a step in sigma steeper than r^1; the figures mark the fitted points.
 The figures use the energy rule's shocked gas; Table 3.1 also gives the slope on each other
-rule the dispersion tables hold (SELECTION_ORDER). The analytic curves are fitted over the rising
+rule the dispersion tables hold (SELECTIONS). The analytic curves are fitted over the rising
 part (see `analytic_slopes`).
 """
 import math
@@ -31,8 +31,8 @@ from ..analysis.dispersion import (FIT_MAX, FIT_MIN_H, FLAT_SLOPE, column_densit
                                    two_clump_dispersion)
 from ..analysis.filling import box_counting_dimension, filling_factor
 from ..errors import InputError
-from ..experiments.chapter3 import (SOUND_SPEED, TABLE_3_1, THESIS_N, initial_particles,
-                                    scene_spec, thesis_particles)
+from ..experiments.chapter3 import (SELECTIONS, SOUND_SPEED, TABLE_3_1, THESIS_N,
+                                    initial_particles, scene_spec, thesis_particles)
 from ..ics.fractals import THESIS_FRACTALS, fractal_dimension, fractal_particles
 from .common import (checked_numbers, checked_output, input_errors, read_input, read_table,
                      pyplot as _plt, save_png as _save, write_csv as _write_csv)
@@ -59,9 +59,8 @@ COST_ATTRS = RUN_ATTRS + ("time", "particle_updates", "wall_time_s", "settle_wal
                           "threads")
 DISPERSION_COLUMNS = ("scene", "seed", "n_particles", "time", "component", "size", "sigma",
                       "selection", "h_shocked")
-# Table 3.1's slopes on the shocked gas of each selection (experiments.chapter3.shocked_gas):
-# the figures and the table's alpha_ours use the first; the others are the table's alpha_<rule>
-SELECTION_ORDER = ("energy", "dense", "density")
+# how ch3_convergence draws each shocked-gas rule (experiments.chapter3.SELECTIONS): the
+# figures and Table 3.1's alpha_ours use the first, the table gives alpha_<rule> of the others
 RULE_STYLE = {"energy": ("-", "o"), "dense": (":", "s"), "density": ("-.", "^")}
 MASS_LOADING_COLUMNS = ("distribution", "seed", "n_particles", "cell", "size", "sigma")
 
@@ -93,7 +92,7 @@ def _runs_by_scene(run_dirs):
     return out
 
 
-def load_dispersion(paths, selection=SELECTION_ORDER[0]):
+def load_dispersion(paths, selection=SELECTIONS[0]):
     """The rows of one shocked-gas selection (`galsph dispersion --selection`) of all the
     dispersion tables, in one frame."""
     if not paths:
@@ -610,9 +609,9 @@ def table3_1(runs, dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX):
     fit_lo, fit_hi and fit_points are each run's fit range (`run_slope`), averaged over seeds;
     alpha is NaN where no run resolves 3 sizes between them (sigma flat from fit_lo on).
     These are on the energy rule's shocked gas; alpha_<rule>, its fit error and seed scatter
-    and fit range are the same measurement on each other selection of SELECTION_ORDER (NaN
+    and fit range are the same measurement on each other selection of SELECTIONS (NaN
     where the dispersion tables do not hold it)."""
-    disp = {rule: load_dispersion(dispersion, rule) for rule in SELECTION_ORDER}
+    disp = {rule: load_dispersion(dispersion, rule) for rule in SELECTIONS}
     initial = {}
     for d in runs:
         ds = run_start(d)
@@ -626,7 +625,7 @@ def table3_1(runs, dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX):
         if not keys:
             continue
         spec = scene_spec(scene)
-        fits, early = _scene_slopes(disp[SELECTION_ORDER[0]], scene, keys, fit_min_h, fit_max)
+        fits, early = _scene_slopes(disp[SELECTIONS[0]], scene, keys, fit_min_h, fit_max)
         seed0 = min(k[1] for k in keys)
         row = {
             "test": test, "distribution": dist, "scene": scene, "L": length, "mach": mach,
@@ -645,7 +644,7 @@ def table3_1(runs, dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX):
             "n_particles_thesis": thesis_particles(scene),
             "t_measure": scene_spec(scene)["t_measure"],
             "fit_lo": _mean(fits, 3), "fit_hi": _mean(fits, 4), "fit_points": _mean(fits, 5)}
-        for rule in SELECTION_ORDER[1:]:
+        for rule in SELECTIONS[1:]:
             other, _ = _scene_slopes(disp[rule], scene, keys, fit_min_h, fit_max)
             row.update({f"alpha_{rule}": _mean(other, 1),
                         f"alpha_{rule}_fit_error": _mean(other, 2),
@@ -733,7 +732,7 @@ def ch3_convergence(dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX, **_):
 
     thesis = {r[0]: r[6] for r in TABLE_3_1}
     rows, local = [], []
-    for rule in SELECTION_ORDER:
+    for rule in SELECTIONS:
         disp = load_dispersion(dispersion, rule)
         disp = disp[disp.component == "x"]
         for (scene, seed, n, t), c in disp.groupby(["scene", "seed", "n_particles", "time"]):
@@ -745,7 +744,7 @@ def ch3_convergence(dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX, **_):
                          "n_particles": n, "n_nominal": nominal, "time": t, "slope": a,
                          "fit_error": e, "fit_points": npts, "fit_lo": lo, "fit_hi": hi,
                          "t_measure": t_measure, "alpha_thesis": thesis.get(scene, math.nan)})
-            if rule == SELECTION_ORDER[0] and np.isclose(t, t_measure):
+            if rule == SELECTIONS[0] and np.isclose(t, t_measure):
                 h = float(c["h_shocked"].iloc[0])
                 local.append(pd.DataFrame({
                     "kind": "local", "selection": rule, "scene": scene, "seed": seed,
@@ -757,7 +756,7 @@ def ch3_convergence(dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX, **_):
                                              "n_nominal", "time", "slope", "fit_error",
                                              "fit_points", "fit_lo", "fit_hi", "t_measure",
                                              "alpha_thesis"])
-    frame = every_rule[every_rule.selection == SELECTION_ORDER[0]]
+    frame = every_rule[every_rule.selection == SELECTIONS[0]]
     multi = frame.groupby("scene").n_nominal.nunique()
     scenes = [r[0] for r in TABLE_3_1 if r[0] in multi[multi > 1].index]
     scenes += sorted(set(multi[multi > 1].index) - set(scenes))
@@ -774,14 +773,14 @@ def ch3_convergence(dispersion, fit_min_h=FIT_MIN_H, fit_max=FIT_MAX, **_):
     for k, scene in enumerate(scenes):
         ax = fig.add_subplot(grid[k // ncols, k % ncols])
         color = f"C{k % 10}"
-        for rule in SELECTION_ORDER:
+        for rule in SELECTIONS:
             g = at_measure[(at_measure.scene == scene) & (at_measure.selection == rule)]
             if g.empty:
                 continue
             g = g.groupby("n_nominal")
             mean, spread = g.slope.mean(), g.slope.std(ddof=1)
             spread = spread.where(g.seed.nunique() > 1, g.fit_error.mean())
-            primary = rule == SELECTION_ORDER[0]
+            primary = rule == SELECTIONS[0]
             ax.errorbar(mean.index, mean.values, spread.values, capsize=2,
                         marker=RULE_STYLE[rule][1], ls=RULE_STYLE[rule][0], label=rule,
                         color=color, mfc=color if primary else "none")

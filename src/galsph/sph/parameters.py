@@ -21,6 +21,15 @@ FORCE_CRITERIA = ("total", "hydro")
 SIGNAL_SPEEDS = ("monaghan1989", "phantom")
 
 
+class ParameterError(ValueError):
+    """A parameter value SPHParameters refuses: `field` (its name), `why`; the message reads
+    "field=value: why"."""
+
+    def __init__(self, field, value, why):
+        super().__init__(f"{field}={value!r}: {why}")
+        self.field, self.why = field, why
+
+
 @dataclass(frozen=True)
 class SPHParameters:
     """Everything the engine needs besides the particles, the box and the external force.
@@ -130,7 +139,7 @@ class SPHParameters:
 
     def __post_init__(self):
         def bad(name, why):
-            raise ValueError(f"{name}={getattr(self, name)!r}: {why}")
+            raise ParameterError(name, getattr(self, name), why)
 
         if self.scheme not in SCHEMES:
             bad("scheme", f"unknown scheme, choose from {', '.join(SCHEMES)}")
