@@ -183,6 +183,10 @@ TABLE = [
     ("h2-parcel-out-under-file", ["h2-parcel", "--n-p", "100", "--temperature", "20",
                                   "--t-end", "1", "--column", "shock", "--out", "afile/p.nc"],
      ["--out", "is not a folder"]),
+    ("disk-stellar-disk-missing", ["disk", "--ics", "{f}/ics.nc", "--temperature", "50",
+                                   "--t-end", "10", "--out-dir", "d", "--stellar-disk",
+                                   "{f}/none"],
+     ["stellar disk:", "needs at least two stellar-disk snapshots"]),
     # clumps
     ("clumps-h2-missing", ["clumps", "--h2", "{f}/none.nc", "--time", "10", "--method", "cf1",
                            "--out", "c.nc"], ["--h2", "no such file"]),
@@ -294,6 +298,7 @@ def base_arguments(files):
         "export": [f / "run", "--format", "gadget-hdf5", "--out", "e.hdf5"],
         "zoom": ["--run-dir", f / "run", "--time", "10", "--start", "0", "--centre", "7", "0",
                  "--size", "1", "--factor", "4", "--out-dir", "z"],
+        "stellar-disk": ["--n", "1000", "--t-end", "10", "--out-dir", "s"],
     }
 
 
@@ -316,7 +321,8 @@ INTS = numeric_options(int)
 def test_the_sweep_sees_every_subcommand():
     assert {name for name, _, _ in FLOATS} >= {"shocktube", "disk", "chapter2", "settle", "ics",
                                               "ch3-run", "dispersion", "mass-loading", "h2",
-                                              "h2-parcel", "clumps", "export", "zoom"}
+                                              "h2-parcel", "clumps", "export", "zoom",
+                                              "stellar-disk"}
     assert len(FLOATS) > 50 and len(INTS) > 20
 
 
@@ -387,6 +393,14 @@ def test_every_integer_option_refuses_negative(files, tmp_path, monkeypatch, cap
     ("h2-parcel", ["--zeta-diss0", "0"], "--zeta-diss0 0"),
     ("clumps", ["--cell-pc", "0"], "--cell-pc 0"),
     ("chapter2", ["--resolution", "1"], "--resolution 1"),
+    ("stellar-disk", ["--q-toomre", "0"], "--q-toomre 0.0: must be a positive finite number"),
+    ("stellar-disk", ["--disk-mass", "3e11"], "--disk-mass 300000000000.0: the stars alone "
+                                              "pull harder at 8 kpc"),
+    ("stellar-disk", ["--theta", "2"], "--theta 2: must lie in (0, 1.5]"),
+    ("stellar-disk", ["--dt", "0.3"], "snapshot_every=5.0 Myr is not a whole number of steps"),
+    ("stellar-disk", ["--n", "50"], "--n 50: must be an integer >= 100"),
+    ("stellar-disk", ["--t-end", "12"], "t_end=12.0 Myr is not a whole number of snapshot "
+                                        "intervals"),
 ])
 def test_numbers_out_of_range(files, tmp_path, monkeypatch, capsys, command, change, named):
     monkeypatch.chdir(tmp_path)

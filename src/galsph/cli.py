@@ -57,13 +57,18 @@ def _set_threads(parser, threads):
         parser.error(str(err).replace(f"threads={threads!r}", f"--threads {threads}"))
 
 
-def _add_long_run_options(p):
-    """--threads, --checkpoint-every and --progress of the stages that run for a long time."""
+def _add_threads_and_progress(p):
+    """--threads and --progress of the stages that take a while."""
     p.add_argument("--threads", type=int, metavar="N", help="numba threads")
-    p.add_argument("--checkpoint-every", type=float, default=600.0, metavar="SECONDS",
-                   help="wall-clock seconds between checkpoints (default 600)")
     p.add_argument("--progress", action=argparse.BooleanOptionalAction,
                    help="show a progress bar (default: when stderr is a terminal)")
+
+
+def _add_long_run_options(p):
+    """--threads, --checkpoint-every and --progress of the stages that run for a long time."""
+    _add_threads_and_progress(p)
+    p.add_argument("--checkpoint-every", type=float, default=600.0, metavar="SECONDS",
+                   help="wall-clock seconds between checkpoints (default 600)")
 
 
 # --- shocktube: thesis Section 2.3 --------------------------------------------------------------
@@ -349,9 +354,7 @@ def _add_settle(subparsers):
                    help="include the halo of eq 4.11 (default: as the --potential has it)")
     p.add_argument("--spiral", action=argparse.BooleanOptionalAction, default=True,
                    help="include the spiral of eq 4.12 (default: yes)")
-    p.add_argument("--threads", type=int, metavar="N", help="numba threads")
-    p.add_argument("--progress", action=argparse.BooleanOptionalAction,
-                   help="show a progress bar (default: when stderr is a terminal)")
+    _add_threads_and_progress(p)
     p.set_defaults(run=_run_settle, parser=p)
 
 
@@ -859,6 +862,10 @@ def _add_disk(subparsers):
                    help="rescale the particle masses to this total (Msun; the thesis's nominal "
                    "disk is 5e8, Fig 7.1's 2e9): without self-gravity the same as rescaling "
                    "after the run, with it a different disk")
+    p.add_argument("--stellar-disk", metavar="DIR",
+                   help="a `galsph stellar-disk` run: the gas feels its rigid halo and its stars "
+                   "(interpolated between their snapshots) instead of the potential stored with "
+                   "the initial conditions (thesis Fig 7.2)")
     p.add_argument("--sink-density", type=float, metavar="CM3",
                    help="with --self-gravity: gas denser than this (H atoms per cm^3) may "
                    "collapse into sink particles (Bate, Bonnell & Price 1995); default: no sinks")
@@ -911,7 +918,7 @@ def _run_disk(args):
                          gravitational_constant=units.G if args.self_gravity else None,
                          gravity_theta=args.gravity_theta,
                          disk_mass=args.disk_mass, sink_density_cm3=args.sink_density,
-                         sink_radius_pc=args.sink_radius,
+                         sink_radius_pc=args.sink_radius, stellar_disk=args.stellar_disk,
                          checkpoint_every=args.checkpoint_every,
                          progress=sys.stderr.isatty() if args.progress is None else args.progress)
     except InputError as err:
@@ -924,6 +931,71 @@ def _run_disk(args):
 
 
 # --- zoom: thesis Section 7.2, Fig 7.3 -------------------------------------------------------
+
+# --- stellar-disk: thesis Section 7.2, Fig 7.2 ---------------------------------------------------
+
+_STELLAR_MODEL = ("disk_mass", "scale_length", "scale_height", "r_max", "q_toomre", "r_match",
+                  "softening")
+
+
+def _add_stellar_disk(subparsers):
+    from galsph.ics.stellar_disk import StellarDiskModel
+
+    p = subparsers.add_parser(
+        "stellar-disk",
+        help="N-body run of a live stellar disk whose pull a gas disk can feel (Section 7.2)",
+        description="Draw an exponential disk of star particles with a given Toomre Q in the "
+        "rigid halo of the thesis potential and evolve it under its own tree gravity "
+        "(collisionless, leapfrog), writing stars_<t>Myr.nc every --snapshot-every Myr into "
+        "--out-dir (t = 0 is the initial conditions). Run again, it resumes from its last "
+        "snapshot. `galsph disk --stellar-disk DIR` runs gas in its potential (Fig 7.2).",
+    )
+    p.add_argument("--n", type=int, required=True, help="number of star particles")
+    p.add_argument("--out-dir", required=True, metavar="DIR", help="output folder")
+    p.add_argument("--t-end", type=float, required=True, metavar="MYR", help="end time (Myr)")
+    p.add_argument("--dt", type=float, default=0.5, metavar="MYR",
+                   help="the leapfrog's step (Myr, default 0.5)")
+    p.add_argument("--snapshot-every", type=float, default=5.0, metavar="MYR",
+                   help="snapshot interval (Myr, default 5): a gas run interpolates between "
+                   "snapshots; t-end must be a multiple, and of --dt")
+    p.add_argument("--theta", type=float, default=0.5,
+                   help="opening angle of the gravity tree, 0 < THETA <= 1.5 (default 0.5)")
+    p.add_argument("--seed", type=int, default=1, help="random seed (default 1)")
+    model = p.add_argument_group("the disk (galsph.ics.stellar_disk.StellarDiskModel)")
+    add_parameter_options(model, StellarDiskModel, _STELLAR_MODEL)
+    _add_threads_and_progress(p)
+    p.set_defaults(run=_run_stellar_disk, parser=p)
+
+
+def _run_stellar_disk(args):
+    from galsph.ics.stellar_disk import StellarDiskModel
+
+    p = args.parser
+    _at_least(p, "--n", args.n, 100)
+    if args.seed < 0:
+        p.error(f"--seed {args.seed}: must be >= 0")
+    for flag in ("t_end", "dt", "snapshot_every"):
+        finite_number(p, "--" + flag.replace("_", "-"), getattr(args, flag), 0.0)
+    if not 0.0 < args.theta <= 1.5:
+        p.error(f"--theta {args.theta:g}: must lie in (0, 1.5]")
+    options = check_parameters(p, StellarDiskModel, args, _STELLAR_MODEL)
+    out_dir = checked_out_dir(p, args.out_dir)
+    _set_threads(p, args.threads)
+
+    from galsph.experiments.disk import snapshot_times
+    from galsph.experiments.stellar_disk import run_stellar_disk
+    from galsph.ics.stellar_disk import make_stellar_disk
+
+    with input_errors(p):
+        snapshot_times(args.t_end, args.snapshot_every)
+        ics = make_stellar_disk(StellarDiskModel(**options), args.n, seed=args.seed)
+        paths = run_stellar_disk(
+            ics, out_dir, args.t_end, dt=args.dt, snapshot_every=args.snapshot_every,
+            theta=args.theta,
+            progress=sys.stderr.isatty() if args.progress is None else args.progress)
+    log.info("wrote %d snapshots to %s", len(paths), out_dir)
+    return 0
+
 
 def _add_zoom(subparsers):
     p = subparsers.add_parser(
@@ -1064,9 +1136,7 @@ def _add_h2(subparsers):
                    "Section 4.5)")
     c.add_argument("--scale-height-min-particles", type=int, default=16, metavar="N",
                    help="fewest particles of a cell (else the cell twice as wide; default 16)")
-    p.add_argument("--threads", type=int, metavar="N", help="numba threads")
-    p.add_argument("--progress", action=argparse.BooleanOptionalAction,
-                   help="show a progress bar (default: when stderr is a terminal)")
+    _add_threads_and_progress(p)
     p.add_argument("--config-yaml", metavar="FILE",
                    help="the same options as YAML keys; the command line overrides the file")
     p.set_defaults(run=_run_h2, parser=p)
@@ -1281,6 +1351,7 @@ def build_parser():
     _add_shocktube(subparsers)
     _add_disk(subparsers)
     _add_zoom(subparsers)
+    _add_stellar_disk(subparsers)
     _add_chapter2(subparsers)
     _add_settle(subparsers)
     _add_ics(subparsers)

@@ -4,6 +4,8 @@ InputError       bad input (unknown scheme, negative temperature, missing or cor
                  command line prints one line and exits with status 2 before writing anything.
 SimulationError  a guard of the engine tripped during a run (non-finite value, collapsing h,
                  timestep below the floor): one line naming the time and the particle.
+ParameterError   a value a parameter dataclass refuses, naming the field (the command line
+                 turns it into "--field value: why").
 """
 
 
@@ -20,3 +22,12 @@ def check(name, value, ok, why):
     functions (settle, ics, shock tubes)."""
     if not ok:
         raise InputError(f"{name}={value!r}: {why}")
+
+
+class ParameterError(ValueError):
+    """A parameter value a parameter dataclass (SPHParameters, StellarDiskModel) refuses:
+    `field` (its name), `why`; the message reads "field=value: why"."""
+
+    def __init__(self, field, value, why):
+        super().__init__(f"{field}={value!r}: {why}")
+        self.field, self.why = field, why

@@ -185,6 +185,23 @@ def write_error(path, exc):
     return OSError(f"cannot write {path}: {reason}".replace("\n", " "))
 
 
+def link_file(source, target, replace):
+    """Hard-link `source` to `target` (a copy where links are not possible); an existing
+    `target` is replaced or, with replace=False, kept.  The long runs keep a link of each
+    output they deliver in `checkpoints/delivered/`, so that a resumed run restores the
+    outputs Snakemake deleted before running the job again."""
+    target = Path(target)
+    if target.exists():
+        if not replace:
+            return
+        target.unlink()
+    target.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        os.link(source, target)
+    except OSError:
+        shutil.copy2(source, target)
+
+
 def remove_stale_temporaries(folder):
     """Remove the temporary files that `atomic_write` leaves in `folder` when its process is
     killed in mid-write; call it only while holding the folder's `run_lock`."""
@@ -264,6 +281,7 @@ DATASET_KINDS = {
     "shocktube": "a shock-tube result (galsph shocktube)",
     "chapter3": "a Chapter 3 snapshot (galsph ch3-run)",
     "synthetic-disk": "a synthetic disk (galsph.chem.synthetic)",
+    "stellar-disk": "a stellar-disk snapshot (galsph stellar-disk)",
 }
 
 

@@ -11,3 +11,13 @@ SNAPSHOT_PATTERN = re.compile(r"^snapshot_(\d+(?:\.\d+)?)Myr\.nc$")
 def snapshot_name(t_myr):
     """File name of a disk run's snapshot at t_myr Myr."""
     return f"snapshot_{float(t_myr):07.2f}Myr.nc"
+
+
+# A live stellar disk's snapshots (galsph stellar-disk --t-end): stars_<t>Myr.nc, t as above.
+STAR_SNAPSHOT_GLOB = "stars_*Myr.nc"
+STAR_SNAPSHOT_PATTERN = re.compile(r"^stars_(\d+(?:\.\d+)?)Myr\.nc$")
+
+
+def star_snapshot_name(t_myr):
+    """File name of a stellar-disk run's snapshot at t_myr Myr."""
+    return f"stars_{float(t_myr):07.2f}Myr.nc"

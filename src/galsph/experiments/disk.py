@@ -13,7 +13,6 @@ The thesis does not state its viscosity: we use its standard SPH code (alpha = 1
 import csv
 import logging
 import math
-import os
 import shutil
 import time
 from pathlib import Path
@@ -24,11 +23,11 @@ import yaml
 from .. import units
 from ..analysis.pattern import snapshot_potential
 from ..errors import InputError
-from ..io import (Checkpointer, atomic_write, provenance, read_dataset, require,
+from ..io import (Checkpointer, atomic_write, link_file, provenance, read_dataset, require,
                   remove_stale_temporaries, run_lock, snapshot_dataset, write_dataset)
 from ..names import SNAPSHOT_GLOB, snapshot_name
 from ..parallel import set_threads
-from ..potentials import GalacticPotential
+from ..potentials import GalacticPotential, LiveStellarDisk
 from ..sph import Simulation, SPHParameters
 from ..sph.runner import run
 
@@ -77,20 +76,6 @@ def snapshot_times(t_end, every):
 
 def snapshot_path(out_dir, t_myr):
     return Path(out_dir) / snapshot_name(t_myr)
-
-
-def _link(source, target, replace):
-    """Hard-link `source` to `target` (a copy where links are not possible); an existing
-    `target` is replaced or, with replace=False, kept."""
-    if target.exists():
-        if not replace:
-            return
-        target.unlink()
-    target.parent.mkdir(parents=True, exist_ok=True)
-    try:
-        os.link(source, target)
-    except OSError:
-        shutil.copy2(source, target)
 
 
 def temperatures(ics, temperature, two_phase):
@@ -218,7 +203,7 @@ def run_health(sim, start):
 def run_disk(ics, out_dir, t_end, snapshot_every=10.0, temperature=None, two_phase=False,
              potential_options=None, threads=None, progress=False, checkpoint_every=600.0,
              carry=(), zoom=None, disk_mass=None, sink_density_cm3=None, sink_radius_pc=None,
-             **sph_options):
+             stellar_disk=None, **sph_options):
     """Run a disk from the time of `ics` (0 if it has none) to `t_end` Myr, writing a snapshot
     every `snapshot_every` Myr into `out_dir`.
 
@@ -238,6 +223,9 @@ def run_disk(ics, out_dir, t_end, snapshot_every=10.0, temperature=None, two_pha
     re-simulation (`experiments.zoom`).  `disk_mass` (Msun) rescales the particle masses of
     the initial conditions to that total (with self-gravity the disk mass is no longer a free
     rescaling after the run, as it is without: Toomre's Q falls as 1/Sigma).
+    `stellar_disk` (the folder of a `galsph stellar-disk` run) puts the gas in that live disk's
+    potential (`potentials.live.LiveStellarDisk`: its rigid part plus the stars' pull, Fig 7.2)
+    instead of the one stored with the initial conditions; the stars' run must span the gas's.
     `sink_density_cm3` (H atoms per cm^3) and `sink_radius_pc` turn on sink particles
     (`galsph.sph.sinks`; they need self-gravity, `gravitational_constant`); the threshold must
     lie above the gas's mean density at the start.  Returns the snapshot paths.
@@ -262,12 +250,24 @@ def run_disk(ics, out_dir, t_end, snapshot_every=10.0, temperature=None, two_pha
     missing = [name for name in carry if name not in ics_ds]
     if missing:
         raise InputError(f"the initial conditions lack {', '.join(missing)}")
-    if potential_options is None:  # the potential the initial conditions were settled in
-        potential_options = snapshot_potential(ics_ds, "the initial conditions").parameters()
-    try:
-        pot = GalacticPotential(**potential_options)
-    except (TypeError, ValueError) as exc:
-        raise InputError(f"potential: {exc}") from None
+    if stellar_disk is not None:
+        if potential_options is not None:
+            raise InputError("give either potential options or a stellar disk")
+        try:
+            pot = LiveStellarDisk(stellar_disk)
+        except ValueError as exc:
+            raise InputError(f"stellar disk: {exc}") from None
+        if not (pot.times[0] <= t_start and t_end <= pot.times[-1]):
+            raise InputError(f"the stellar disk {stellar_disk} spans {pot.times[0]:g}-"
+                             f"{pot.times[-1]:g} Myr, not the gas's {t_start:g}-{t_end:g} Myr")
+        potential_options = pot.parameters()
+    else:
+        if potential_options is None:  # the potential the initial conditions were settled in
+            potential_options = snapshot_potential(ics_ds, "the initial conditions").parameters()
+        try:
+            pot = GalacticPotential(**potential_options)
+        except (TypeError, ValueError) as exc:
+            raise InputError(f"potential: {exc}") from None
     if sink_density_cm3 is not None:
         if sink_radius_pc is None:
             raise InputError("sinks need an accretion radius (sink_radius_pc)")
@@ -314,7 +314,7 @@ def _run_disk_locked(initial, config, prov, out_dir, times, temperature, two_pha
         shutil.rmtree(delivered, ignore_errors=True)
     else:
         for kept in sorted(delivered.glob(SNAPSHOT_GLOB)):
-            _link(kept, out_dir / kept.name, replace=False)
+            link_file(kept, out_dir / kept.name, replace=False)
     wall_start = time.perf_counter()
     last = {"wall": wall_start, "t": float(times[0])}
     bar = None
@@ -352,7 +352,7 @@ def _run_disk_locked(initial, config, prov, out_dir, times, temperature, two_pha
             ds["sink_t_form"].attrs.update(units="Myr", long_name="time the sink formed")
         path = snapshot_path(out_dir, t_myr)
         write_dataset(ds, path)
-        _link(path, delivered / path.name, replace=True)
+        link_file(path, delivered / path.name, replace=True)
         now = time.perf_counter()
         row = {"time_myr": round(t_myr, 6), "wall_s": round(now - wall_start, 3),
                "wall_per_myr_s": round((now - last["wall"]) / max(t_myr - last["t"], 1e-12), 4)

@@ -46,7 +46,7 @@ def potential_from(class_name, parameters):
     """The potential a dataset records: its class (by name, any concrete subclass of
     `Potential`) built with its parameters.  Raises ValueError for a class that is not a
     potential or parameters it does not take."""
-    from . import galactic, sinusoid  # noqa: F401  (every potential class is defined)
+    from . import galactic, live, sinusoid  # noqa: F401  (every potential class is defined)
 
     classes = {c.__name__: c for c in _subclasses(Potential)
                if not c.__name__.startswith("_") and not inspect.isabstract(c)}

@@ -12,6 +12,8 @@ from typing import ClassVar
 
 import numpy as np
 
+from ..errors import ParameterError
+
 SCHEMES = {"sph": (False, False), "xsph": (True, False), "asph": (False, True),
            "axsph": (True, True)}
 EOS_KINDS = ("isothermal", "adiabatic")
@@ -19,15 +21,6 @@ INTEGRATORS = ("rk2", "leapfrog")
 TIMESTEPPING = ("individual", "global")
 FORCE_CRITERIA = ("total", "hydro")
 SIGNAL_SPEEDS = ("monaghan1989", "phantom")
-
-
-class ParameterError(ValueError):
-    """A parameter value SPHParameters refuses: `field` (its name), `why`; the message reads
-    "field=value: why"."""
-
-    def __init__(self, field, value, why):
-        super().__init__(f"{field}={value!r}: {why}")
-        self.field, self.why = field, why
 
 
 @dataclass(frozen=True)
