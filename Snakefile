@@ -19,11 +19,13 @@ include: "workflow/rules/h2.smk"
 include: "workflow/rules/figures_ch4.smk"
 include: "workflow/rules/clumps.smk"
 include: "workflow/rules/gravity.smk"
+include: "workflow/rules/stellar_disk.smk"
 
 
 ALL_TARGETS = list(dict.fromkeys(
     shocktube_targets() + ch2_targets() + settle_targets() + disk_targets() + zoom_targets()
-    + ch3_targets() + h2_targets() + ch4_targets() + clump_targets() + gravity_targets()))
+    + ch3_targets() + h2_targets() + ch4_targets() + clump_targets() + gravity_targets()
+    + stellar_targets()))
 
 
 include: "workflow/rules/report.smk"

@@ -505,8 +505,10 @@ figures:
   - id: fig7_2
     thesis: "Fig 7.2"
     caption: "The spiral structure is displayed for a disk where a time-dependent spiral potential taken from an N-body calculation has been applied."
-    status: not reproduced
-    reason: "future work: a time-dependent spiral potential from an N-body calculation (Sellwood & Carlberg 1984), which galsph does not implement"
+    status: reproduced
+    profile: thesis
+    output: results/figures/fig7_2.png
+    numbers: results/figures/fig7_2_numbers.csv
   - id: fig7_3
     thesis: "Fig 7.3"
     caption: "A section of spiral arm ( $300 \\text{ pc} \\times 300 \\text{ pc}$ ) is shown from the $50 \\text{ K}$ simulation, where part of the disk has been re-run with 80 times the resolution of the original calculation."
@@ -515,6 +517,10 @@ figures:
     numbers: results/figures/fig7_3_numbers.csv
 
 extras:
+  - id: fig7_2_modes
+    profile: thesis
+    output: results/figures/fig7_2_modes.png
+    description: "Section 7.2: arm number, pitch angle, amplitude and arm/interarm contrast against time of the live stellar disk, the two-phase gas in it and the gas in the fixed spiral (Fig 7.2)"
   - id: gravity_collapse
     profile: thesis
     output: results/figures/gravity_collapse.png

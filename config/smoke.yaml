@@ -60,6 +60,7 @@ ics:
   sets:
     - {name: smoke-T50, n: 2000, temperature: 50}
     - {name: smoke-two-phase, n: 2000, two_phase: true}
+    - {name: smoke-two-phase-axisymmetric, n: 2000, two_phase: true, spiral: false}
 disk:
   threads: 1
   runs:
@@ -68,6 +69,14 @@ disk:
     - {name: smoke-G5e9, ics: smoke-T50, temperature: 10000, t_end: 2, snapshot_every: 2,
        integrator: leapfrog, self_gravity: true, disk_mass: 5.0e+9, sink_density_cm3: 30,
        sink_radius_pc: 200}
+    - {name: smoke-two-phase-live, ics: smoke-two-phase-axisymmetric, two_phase: true,
+       t_end: 2, snapshot_every: 2, stellar_disk: smoke-stars}
+# A tiny live stellar disk, the two-phase gas in it and Fig 7.2.
+stellar_disk:
+  threads: 1
+  runs:
+    - {name: smoke-stars, n: 400, t_end: 2, dt: 0.5, snapshot_every: 1}
+  fig7_2: {gas: smoke-two-phase-live, compare: smoke-two-phase, time: 2}
 # Fig 7.1 and the collapse chart from the tiny self-gravitating run.
 gravity:
   fig7_1: {run: smoke-G5e9, compare: smoke-T50, time: 2}

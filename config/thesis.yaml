@@ -206,6 +206,8 @@ ics:
     - {name: two-phase, n: 6000000, two_phase: true}
     - {name: N2-T100, n: 1000000, temperature: 100, n_arms: 2}
     - {name: N2-T10000, n: 1000000, temperature: 10000, n_arms: 2}
+    # Fig 7.2: two-phase gas on circular orbits of the axisymmetric potential, for the live disk
+    - {name: two-phase-axisymmetric, n: 1000000, two_phase: true, spiral: false}
     # the Chapter 4 convergence chart: 50 K at 2.5e5 and 1e6 beside T50 (4e6)
     - {name: conv-T50-n250000, n: 250000, temperature: 50}
     - {name: conv-T50-n1000000, n: 1000000, temperature: 50}
@@ -244,10 +246,24 @@ disk:
     - {name: G5e9, ics: T10000, temperature: 10000, t_end: 100, snapshot_every: 10,
        integrator: leapfrog, self_gravity: true, disk_mass: 5.0e+9, sink_density_cm3: 1000,
        sink_radius_pc: 10}
+    # Section 7.2, Fig 7.2: the two-phase gas (1e6, the thesis's usual number; its Fig 7.2
+    # does not say) in the potential of the live stellar disk below.
+    - {name: two-phase-live, ics: two-phase-axisymmetric, two_phase: true, t_end: 250,
+       snapshot_every: 10, integrator: leapfrog, stellar_disk: live}
 # Fig 7.1 and the collapse chart from the self-gravitating runs above.
 gravity:
   fig7_1: {run: G2e9, compare: T10000, time: 100}
   collapse: [G1e9, G2e9, G5e9]
+# Fig 7.2: a live exponential stellar disk (3e10 Msun, Q = 1.3, the model's defaults) of 5e5
+# star particles in the thesis's halo, 250 Myr, and the two-phase gas in it beside the fixed
+# spiral's (the thesis's N-body disk, Sellwood & Carlberg 1984, is not specified further).
+stellar_disk:
+  threads: 4
+  mem_mb: 16000
+  runtime: 2880
+  runs:
+    - {name: live, n: 500000, t_end: 250, dt: 0.5, snapshot_every: 5}
+  fig7_2: {gas: two-phase-live, compare: two-phase, time: 150}
 # Fig 7.3 as the thesis made it: the 300 x 300 pc section of the 50 K run (4e6 particles of
 # 125 Msun) re-run at 80 times the resolution (1.6 Msun per particle), from 80 to 100 Myr.
 # The clouds of the Fig 6.8 section below the thesis's particle mass: zoomed 8 ways (16 Msun)

@@ -9,7 +9,7 @@ import pandas as pd
 import yaml
 from snakemake.utils import Paramspace
 
-from galsph.names import snapshot_name
+from galsph.names import snapshot_name, star_snapshot_name
 
 # Rules call the `galsph` command installed beside the Python running Snakemake, so an
 # unactivated virtual environment works too.
@@ -95,17 +95,24 @@ N_ARMS = 4  # thesis Section 4.3; a set may ask for another number (Fig 4.8: 2)
 POTENTIAL = "printed"  # the named potential variant a set settles in unless it names one
 
 
-def settled_path(n, n_arms=N_ARMS, potential=POTENTIAL):
+def settled_path(n, n_arms=N_ARMS, potential=POTENTIAL, spiral=True):
     """results/settle/n<N>_arms<K>.nc, with _<potential> before .nc for a variant other than the
-    printed one (galsph.potentials.NAMED_POTENTIALS)."""
-    tail = "" if potential == POTENTIAL else f"_{potential}"
+    printed one (galsph.potentials.NAMED_POTENTIALS), or _axisymmetric for the printed one
+    without its spiral."""
+    if not spiral:
+        if potential != POTENTIAL:
+            raise ValueError("config ics.sets: spiral: false settles in the printed potential")
+        tail = "_axisymmetric"
+    else:
+        tail = "" if potential == POTENTIAL else f"_{potential}"
     return f"results/settle/n{int(n)}_arms{int(n_arms)}{tail}.nc"
 
 
 def ics_settled(wildcards):
     """The settled file that the initial conditions `wildcards.name` start from."""
     s = ICS_SETS[wildcards.name]
-    return settled_path(s["n"], s.get("n_arms", N_ARMS), s.get("potential", POTENTIAL))
+    return settled_path(s["n"], s.get("n_arms", N_ARMS), s.get("potential", POTENTIAL),
+                        s.get("spiral", True))
 
 
 def ics_options(wildcards):
@@ -203,6 +210,11 @@ if len(DISK_RUNS) < len(DISK["runs"]):
     raise ValueError("config disk.runs: two runs have the same name")
 
 
+# the runs in the fixed spiral potential, which the Chapter 4 tables and charts measure (a run
+# in a live stellar disk has no fixed pattern: Fig 7.2's rules draw it)
+SPIRAL_RUNS = {name: run for name, run in DISK_RUNS.items() if "stellar_disk" not in run}
+
+
 def disk_times(run):
     """Snapshot times (Myr) of a disk run: every snapshot_every from 0 to t_end."""
     n = round(run["t_end"] / run["snapshot_every"])
@@ -228,6 +240,8 @@ def disk_options(run):
                        f"--sink-radius {run['sink_radius_pc']}")
     if "disk_mass" in run:
         options.append(f"--disk-mass {run['disk_mass']}")
+    if "stellar_disk" in run:
+        options.append(f"--stellar-disk {stellar_dir(run['stellar_disk'])}")
     for key, value in (run.get("sph") or {}).items():
         flag = f"--{key.replace('_', '-')}"
         options.append((flag if value else f"--no-{flag[2:]}") if isinstance(value, bool)
@@ -255,6 +269,62 @@ def gravity_targets():
     targets = ["results/figures/fig7_1.png"] if GRAVITY_FIG7_1 else []
     if GRAVITY["collapse"]:
         targets.append("results/figures/gravity_collapse.png")
+    return targets
+
+
+# --- live stellar disks (workflow/rules/stellar_disk.smk) ---------------------------------------
+
+STELLAR = config["stellar_disk"]
+STELLAR_RUNS = {r["name"]: r for r in STELLAR["runs"]}
+if len(STELLAR_RUNS) < len(STELLAR["runs"]):
+    raise ValueError("config stellar_disk.runs: two runs have the same name")
+STELLAR_FIG7_2 = STELLAR.get("fig7_2") or {}
+
+
+def stellar_dir(name):
+    return f"results/stellar/{name}"
+
+
+def star_snapshots(name):
+    """Every snapshot of the stellar-disk run `name`, 0 to t_end."""
+    run = STELLAR_RUNS[name]
+    n = round(run["t_end"] / run["snapshot_every"])
+    return [f"{stellar_dir(name)}/{star_snapshot_name(k * run['snapshot_every'])}"
+            for k in range(n + 1)]
+
+
+def stellar_options(run):
+    """The `galsph stellar-disk` options of a configured run (its model's too)."""
+    options = [f"--n {run['n']}", f"--t-end {run['t_end']}", f"--dt {run['dt']}",
+               f"--snapshot-every {run['snapshot_every']}", f"--theta {run['theta']}",
+               f"--seed {run['seed']}"]
+    options += [f"--{key.replace('_', '-')} {value}" for key, value in run["model"].items()]
+    return " ".join(options)
+
+
+for _name, _run in DISK_RUNS.items():
+    if "stellar_disk" in _run:
+        _stars = STELLAR_RUNS.get(_run["stellar_disk"])
+        if _stars is None:
+            raise ValueError(f"config disk.runs {_name}: stellar_disk {_run['stellar_disk']!r} "
+                             "is not in stellar_disk.runs")
+        if _run["t_end"] > _stars["t_end"]:
+            raise ValueError(f"config disk.runs {_name}: t_end {_run['t_end']} outlasts its "
+                             f"stellar disk ({_stars['t_end']} Myr)")
+if STELLAR_FIG7_2:
+    for _key in ("gas", "compare"):
+        if _key in STELLAR_FIG7_2 and STELLAR_FIG7_2[_key] not in DISK_RUNS:
+            raise ValueError(f"config stellar_disk.fig7_2: {STELLAR_FIG7_2[_key]!r} is not in "
+                             "disk.runs")
+    if "stellar_disk" not in DISK_RUNS[STELLAR_FIG7_2["gas"]]:
+        raise ValueError("config stellar_disk.fig7_2: its gas run has no stellar_disk")
+
+
+def stellar_targets():
+    """Every stellar-disk run's last snapshot, and Fig 7.2 with its chart where configured."""
+    targets = [star_snapshots(name)[-1] for name in STELLAR_RUNS]
+    if STELLAR_FIG7_2:
+        targets += ["results/figures/fig7_2.png", "results/figures/fig7_2_modes.png"]
     return targets
 
 
@@ -565,7 +635,7 @@ def ch4_targets():
     targets = [f"results/figures/{p}.png" for p in CH4_MADE]
     if "settled" in CH4 and CH4["settled"] is not None:
         targets.append("results/figures/fig4_10.png")
-    if DISK_RUNS:
+    if SPIRAL_RUNS:
         targets.append("results/tables/disk_summary.csv")
         targets.append("results/tables/ch4_thesis_comparison.csv")
         targets.append("results/figures/disk_rings.png")

@@ -1,4 +1,6 @@
-"""The SPH runs of the gas disk in the spiral potential (thesis Sections 4.5-4.6, 6.1).
+"""The SPH runs of the gas disk in the spiral potential (thesis Sections 4.5-4.6, 6.1), or in the
+potential of a live stellar disk (a run with `stellar_disk`, Fig 7.2: its stars' snapshots are
+inputs too).
 
 results/disk/<run>/snapshot_<t>Myr.nc   one snapshot per output time (galsph disk)
 results/disk/<run>/run_log.csv          wall time per Myr, passes, timestep bins, L_z (kept
@@ -15,7 +17,8 @@ for _name, _run in DISK_RUNS.items():
         name:
             f"disk_{_name}"
         input:
-            f"results/ics/{_run['ics']}.nc",
+            ics=f"results/ics/{_run['ics']}.nc",
+            stars=star_snapshots(_run["stellar_disk"]) if "stellar_disk" in _run else [],
         output:
             [disk_snapshot(_name, t) for t in disk_times(_run)],
         log:
@@ -34,5 +37,5 @@ for _name, _run in DISK_RUNS.items():
         conda:
             "../envs/galsph.yaml"
         shell:
-            "galsph disk --ics {input} {params.options} --out-dir {params.out_dir}"
+            "galsph disk --ics {input.ics} {params.options} --out-dir {params.out_dir}"
             " --threads {threads} --no-progress > {log.stdout} 2>&1"

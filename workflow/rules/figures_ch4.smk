@@ -76,8 +76,8 @@ rule ch4_fig4_10:
 
 rule ch4_disk_summary:
     input:
-        ring=[disk_snapshot(n, ch4_time(n, CH4["ring_time"])) for n in DISK_RUNS],
-        spur=[disk_snapshot(n, ch4_time(n, CH4["spur_time"])) for n in DISK_RUNS],
+        ring=[disk_snapshot(n, ch4_time(n, CH4["ring_time"])) for n in SPIRAL_RUNS],
+        spur=[disk_snapshot(n, ch4_time(n, CH4["spur_time"])) for n in SPIRAL_RUNS],
     output:
         "results/tables/disk_summary.csv",
     log:
@@ -175,7 +175,7 @@ rule ch4_convergence:
 
 rule ch4_disk_rings:
     input:
-        [disk_snapshot(n, t) for n, run in DISK_RUNS.items() for t in disk_times(run)],
+        [disk_snapshot(n, t) for n, run in SPIRAL_RUNS.items() for t in disk_times(run)],
     output:
         png="results/figures/disk_rings.png",
         csv="results/figures/disk_rings.csv",

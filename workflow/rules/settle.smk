@@ -2,7 +2,8 @@
 potential and settling figures of Chapter 4 (Figs 4.1, 4.2).
 
 results/settle/n<N>_arms<K>[_<potential>].nc   test particles settled in the K-armed potential
-                                 (galsph settle; _corotation11: that named variant)
+                                 (galsph settle; _corotation11: that named variant;
+                                 _axisymmetric: the printed one without its spiral)
 results/ics/<name>.nc            3D SPH initial conditions of config `ics.sets` (galsph ics)
 results/figures/fig4_1.png|csv   disk + 10 x spiral potential (Fig 4.1)
 results/figures/fig4_2.png|csv   settled test particles (Fig 4.2)
@@ -19,9 +20,11 @@ rule settle:
     wildcard_constraints:
         n=r"\d+",
         arms=r"\d+",
-        variant=r"(_corotation11)?",
+        variant=r"(_corotation11|_axisymmetric)?",
     params:
-        potential=lambda wildcards: wildcards.variant.lstrip("_") or POTENTIAL,
+        potential=lambda wildcards: ("corotation11" if wildcards.variant == "_corotation11"
+                                     else POTENTIAL),
+        spiral=lambda wildcards: " --no-spiral" if wildcards.variant == "_axisymmetric" else "",
         switch_on=SETTLE["switch_on"],
         seed=SETTLE["seed"],
         dt=SETTLE["dt"],
@@ -38,7 +41,7 @@ rule settle:
         "../envs/galsph.yaml"
     shell:
         "galsph settle --n {wildcards.n} --n-arms {wildcards.arms} --seed {params.seed}"
-        " --potential {params.potential} --switch-on {params.switch_on}"
+        " --potential {params.potential}{params.spiral} --switch-on {params.switch_on}"
         " --dt {params.dt} {params.t_settle} {params.spiral_ramp} --threads {threads}"
         " --no-progress"
         " --out {output} > {log} 2>&1"

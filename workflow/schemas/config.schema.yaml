@@ -119,6 +119,7 @@ properties:
             sink_density_cm3: {type: number, exclusiveMinimum: 0, description: "with self_gravity: gas denser than this (H cm^-3) may form sink particles (galsph disk --sink-density)"}
             sink_radius_pc: {type: number, exclusiveMinimum: 0, description: "the sinks' accretion radius (pc), with sink_density_cm3"}
             disk_mass: {type: number, exclusiveMinimum: 0, description: "rescale the particle masses to this total (Msun; galsph disk --disk-mass)"}
+            stellar_disk: {type: string, description: "a run of config stellar_disk.runs: the gas feels its rigid halo and its stars instead of the fixed spiral (galsph disk --stellar-disk; Fig 7.2)"}
             sph:
               description: >
                 SPH parameters of the run (galsph disk --alpha, --beta, ...; the engine's
@@ -168,6 +169,56 @@ properties:
         type: array
         default: []
         items: {type: string}
+  stellar_disk:
+    description: >
+      live stellar disks (thesis Section 7.2, Fig 7.2; workflow/rules/stellar_disk.smk): N-body
+      runs of star particles (galsph stellar-disk) whose potential disk.runs with
+      `stellar_disk` feel, and Fig 7.2 from one of them.
+    type: object
+    default: {}
+    additionalProperties: false
+    properties:
+      threads: {type: integer, minimum: 1, default: 2, description: numba threads per run}
+      mem_mb: {type: integer, minimum: 1, default: 4000, description: memory per run (MB)}
+      runtime: {type: integer, minimum: 1, default: 240, description: wall time per run (minutes)}
+      runs:
+        description: "one entry per N-body run: results/stellar/<name>/stars_<t>Myr.nc"
+        type: array
+        default: []
+        items:
+          type: object
+          additionalProperties: false
+          required: [name, n, t_end]
+          properties:
+            name: {type: string, pattern: "^[A-Za-z0-9_.-]+$"}
+            n: {type: integer, minimum: 100, description: number of star particles}
+            t_end: {type: number, exclusiveMinimum: 0, description: end time (Myr)}
+            dt: {type: number, exclusiveMinimum: 0, default: 0.5, description: leapfrog step (Myr)}
+            snapshot_every: {type: number, exclusiveMinimum: 0, default: 5.0, description: "snapshot interval (Myr): the gas interpolates between snapshots"}
+            theta: {type: number, exclusiveMinimum: 0, maximum: 1.5, default: 0.5, description: opening angle of the tree}
+            seed: {type: integer, minimum: 0, default: 1}
+            model:
+              description: "the disk (galsph.ics.stellar_disk.StellarDiskModel; galsph stellar-disk --q-toomre, ...); unset: its defaults"
+              type: object
+              additionalProperties: false
+              default: {}
+              properties:
+                disk_mass: {type: number, exclusiveMinimum: 0, description: Msun}
+                scale_length: {type: number, exclusiveMinimum: 0, description: kpc}
+                scale_height: {type: number, exclusiveMinimum: 0, description: "z0 of sech^2 (kpc)"}
+                r_max: {type: number, exclusiveMinimum: 0, description: kpc}
+                q_toomre: {type: number, exclusiveMinimum: 0}
+                r_match: {type: number, exclusiveMinimum: 0, description: kpc}
+                softening: {type: number, exclusiveMinimum: 0, description: kpc}
+      fig7_2:
+        description: "Fig 7.2: the gas run in a live disk, that disk, the fixed-potential run beside them, the time"
+        type: object
+        additionalProperties: false
+        required: [gas, time]
+        properties:
+          gas: {type: string, description: "a disk run with stellar_disk (two-phase, as the thesis's)"}
+          compare: {type: string, description: "the two-phase gas of the fixed spiral (Fig 6.1's run)"}
+          time: {type: number, minimum: 0, description: "snapshot time (Myr)"}
   zoom:
     description: >
       zoom re-simulations of a section of a disk run at K times its mass resolution (galsph
@@ -660,6 +711,10 @@ $defs:
         description: named potential variant to settle in (galsph.potentials.NAMED_POTENTIALS)
         enum: [printed, corotation11]
         default: printed
+      spiral:
+        description: "settle with the spiral (default) or in its axisymmetric part alone, on circular orbits (the gas of a run in a live stellar disk, Fig 7.2)"
+        type: boolean
+        default: true
   numbers:
     type: array
     minItems: 1

@@ -1,8 +1,13 @@
-"""Self-gravitating disks (thesis Section 7.2, Fig 7.1; issue 17): the disk with its own gravity
-and the one that collapses into sink particles.
+"""The physics the thesis's runs left out (Section 7.2; issue 17): self-gravitating disks
+(Fig 7.1), the one that collapses into sink particles, and gas in the potential of a live
+stellar disk (Fig 7.2).
 
     python -m galsph.plots.ch7 fig7_1 --snapshots GRAVITY.nc [PLAIN.nc] --out fig7_1.png
     python -m galsph.plots.ch7 collapse --runs results/disk/G1e9 ... --out gravity_collapse.png
+    python -m galsph.plots.ch7 fig7_2 --gas GAS.nc --stars STARS.nc [--compare FIXED.nc]
+        --out fig7_2.png
+    python -m galsph.plots.ch7 spiral_modes --gas-run DIR --stars-run DIR [--compare-run DIR]
+        --out fig7_2_modes.png
 
 fig7_1: the column density of the self-gravitating disk (thesis: 2e9 Msun of 10^4 K gas, "very
 similar to Figure 4.4d"), beside the same gas without self-gravity at the same time if given
@@ -14,6 +19,18 @@ sinks, which the maps draw as red circles.
 collapse: for disks of several masses run with self-gravity and sinks, the mass in sinks (the
 collapsed gas) against time, and Q(R) of each at its first snapshot.  Writes the PNG, its CSV
 (one row per run and snapshot) and gravity_collapse_toomre.csv.
+
+fig7_2: the column density of two-phase gas run in the potential of a live stellar disk
+(`galsph stellar-disk`, `galsph disk --stellar-disk`; the thesis: "a time-dependent spiral
+potential taken from an N-body calculation"), the stars' surface density at the same time and,
+if given, the two-phase gas of the fixed spiral potential (Fig 6.1's run) beside them.  Writes
+the PNG, the CSV of its gas map cells and fig7_2_numbers.csv: the arm count, pitch angle,
+ring-mean Fourier amplitude and arm/interarm contrast of each panel (`analysis.spiral_modes`,
+5-10 kpc), beside what the thesis says of them.
+
+spiral_modes: the same measures against time for every snapshot of the stars, the gas in them
+and the gas of the fixed potential.  Writes the PNG and its CSV (one row per component and
+snapshot).
 """
 import sys
 from pathlib import Path
@@ -179,6 +196,149 @@ def collapse(run_dirs, out):
     return table, toomre
 
 
+SPIRAL_BAND = (5.0, 10.0)  # kpc: the gas disk of Sections 4.5, 6.1
+STAR_SMOOTHING = 0.2  # kpc: the stars' maps spread each star over twice its softening
+STAR_RANGE = (3.0, 3e3)  # Msun pc^-2, the colour scale of the stars' maps
+COMPONENTS = {"stars": "stars (live disk)", "gas": "gas in the live disk",
+              "fixed": "gas in the fixed spiral"}
+
+
+def thesis_says(component, quantity):
+    """What the thesis gives for a Fig 7.2 measure: the fixed spiral's own arm number and
+    pitch; of the live disk's arms only that they are "fairly long, regular" (Section 7.2)."""
+    if component == "fixed":
+        return {"m_dominant": "4", "pitch_deg": "15"}.get(quantity, "")
+    if quantity == "m_dominant":
+        return "'fairly long, regular spiral arms', 'more typical of spiral galaxies'"
+    return ""
+
+
+def _spiral_row(ds, component, band=SPIRAL_BAND):
+    from ..analysis.spiral_modes import spiral_summary
+
+    row = {"component": component, "time_myr": float(ds.attrs["time"]),
+           "n_particles": int(ds.sizes["particle"])}
+    row.update(spiral_summary(ds["x"].values, ds["y"].values, ds["mass"].values, *band))
+    row["A_dominant"] = row[f"A{row['m_dominant']}"]
+    return row
+
+
+def read_stars(flag, path):
+    from ..io import read_dataset
+
+    try:
+        return read_dataset(path, "a stellar-disk snapshot (galsph stellar-disk)",
+                            ("x", "y", "mass"), ("time", "softening_kpc"))
+    except InputError as err:
+        raise InputError(f"{flag}: {err}") from None
+
+
+def fig7_2(gas, stars, out, compare=None):
+    """Fig 7.2: the maps and the numbers (module docstring)."""
+    from matplotlib.colors import LogNorm
+
+    from ..analysis.maps import column_density
+    from .common import write_numbers
+    from .disk import Snap, map_panel, map_rows, render
+
+    live = Snap(gas, read_snapshot("--gas", gas, SNAPSHOT_VARIABLES))
+    if live.ds.attrs.get("potential_class") != "LiveStellarDisk":
+        raise InputError(f"--gas: {gas} is not from a run in a live stellar disk "
+                         "(galsph disk --stellar-disk)")
+    star_ds = read_stars("--stars", stars)
+    if abs(float(star_ds.attrs["time"]) - live.time) > 1e-6:
+        raise InputError(f"--stars: {stars} is at {star_ds.attrs['time']:g} Myr, the gas at "
+                         f"{live.time:g}")
+    fixed = Snap(compare, read_snapshot("--compare", compare, SNAPSHOT_VARIABLES)) \
+        if compare else None
+    plt = pyplot()
+    n = 3 if fixed else 2
+    fig, axes = plt.subplots(1, n, figsize=(4.6 * n, 4.4), layout="constrained")
+    cmap = render(live, FULL_DISK)
+    im = map_panel(axes[0], cmap, f"a) two-phase gas, live stellar disk, {live.time:g} Myr")
+    rows = [map_rows(cmap, 0, live)]
+    smap = column_density(star_ds["x"].values, star_ds["y"].values, star_ds["mass"].values,
+                          np.full(star_ds.sizes["particle"], STAR_SMOOTHING), FULL_DISK,
+                          shape=(200, 200))
+    ims = axes[1].imshow(np.where(smap.sigma > 0, smap.sigma, np.nan), origin="lower",
+                         extent=smap.extent, cmap="magma", norm=LogNorm(*STAR_RANGE))
+    axes[1].set_aspect("equal")
+    axes[1].set_xlabel("x [kpc]")
+    axes[1].set_title(f"b) the stars, {star_ds.sizes['particle']:,} particles", fontsize=9)
+    fig.colorbar(ims, ax=axes[1], label=r"stars [M$_\odot$ pc$^{-2}$]", shrink=0.8)
+    measured = [_spiral_row(star_ds, "stars"), _spiral_row(live.ds, "gas")]
+    if fixed:
+        cmap_f = render(fixed, FULL_DISK)
+        map_panel(axes[2], cmap_f, f"c) two-phase gas, fixed spiral ({fixed.run}), "
+                  f"{fixed.time:g} Myr")
+        rows.append(map_rows(cmap_f, 2, fixed))
+        measured.append(_spiral_row(fixed.ds, "fixed"))
+    fig.colorbar(im, ax=[axes[0]] + ([axes[2]] if fixed else []),
+                 label=r"gas column density [g cm$^{-2}$]", shrink=0.8)
+    save_png(fig, out, "thesis Fig 7.2",
+             "Reproduces thesis Fig 7.2: two-phase gas (50% 100 K, 50% 10^4 K) in the "
+             "time-dependent potential of a live stellar disk (galsph stellar-disk, in the "
+             "thesis an N-body calculation of Sellwood & Carlberg 1984), the stars' surface "
+             "density at the same time" + (", and the same gas in the fixed spiral potential "
+                                           "of Fig 6.1" if fixed else "") + ". Gas maps on "
+             "the colour scale of Fig 4.4 (inertial frame for the live disk, pattern frame "
+             "for the fixed spiral).")
+    write_csv(pd.concat(rows, ignore_index=True), Path(out).with_suffix(".csv"))
+    numbers = [{"figure": "fig7_2", "quantity": f"{quantity} ({row['component']})",
+                "thesis": thesis_says(row["component"], quantity), "thesis_n": "",
+                "galsph": row[quantity], "galsph_n": row["n_particles"], "units": unit,
+                "note": f"{SPIRAL_BAND[0]:g}-{SPIRAL_BAND[1]:g} kpc, "
+                        f"galsph.analysis.spiral_modes; {COMPONENTS[row['component']]}"}
+               for row in measured
+               for quantity, unit in (("m_dominant", "1"), ("pitch_deg", "degree"),
+                                      ("A_dominant", "1"), ("contrast", "1"))]
+    write_numbers(numbers, out)
+    return pd.DataFrame(measured)
+
+
+def spiral_modes(gas_run, stars_run, out, compare_run=None):
+    """The spiral measures against time (module docstring)."""
+    from ..names import STAR_SNAPSHOT_GLOB
+
+    series = [("stars", sorted(Path(stars_run).glob(STAR_SNAPSHOT_GLOB)), read_stars),
+              ("gas", run_snapshots(gas_run), None)]
+    if compare_run:
+        series.append(("fixed", run_snapshots(compare_run), None))
+    rows = []
+    for component, paths, reader in series:
+        if not paths:
+            raise InputError(f"{stars_run} holds no stellar-disk snapshots")
+        for path in paths:
+            ds = (reader("--stars-run", path) if reader else
+                  read_snapshot("--gas-run", path, SNAPSHOT_VARIABLES))
+            rows.append(_spiral_row(ds, component))
+    table = pd.DataFrame(rows)
+    plt = pyplot()
+    fig, axes = plt.subplots(2, 2, figsize=(10, 6.5), layout="constrained", sharex=True)
+    for component, g in table.groupby("component", sort=False):
+        style = {"stars": "o-", "gas": "s-", "fixed": "^--"}[component]
+        kw = {"ms": 3, "label": COMPONENTS[component]}
+        axes[0, 0].plot(g["time_myr"], g["A_dominant"], style, **kw)
+        axes[0, 1].plot(g["time_myr"], g["m_dominant"], style, **kw)
+        axes[1, 0].plot(g["time_myr"], g["pitch_deg"], style, **kw)
+        axes[1, 1].plot(g["time_myr"], g["contrast"], style, **kw)
+    for ax, text in zip(axes.ravel(), ("ring-mean Fourier amplitude of the dominant m",
+                                       "dominant arm number m (2-12)",
+                                       "pitch angle of m [deg] (> 0 trailing)",
+                                       "arm/interarm contrast (sector quartiles)")):
+        ax.set_ylabel(text, fontsize=8)
+    for ax in axes[1]:
+        ax.set_xlabel("t (Myr)")
+    axes[1, 1].set_yscale("log")
+    axes[0, 0].legend(fontsize=7)
+    save_png(fig, out, "spiral structure against time (Fig 7.2)",
+             f"Spiral structure at {SPIRAL_BAND[0]:g}-{SPIRAL_BAND[1]:g} kpc against time "
+             "(galsph.analysis.spiral_modes): the live stellar disk, the two-phase gas in its "
+             "potential and the gas in the fixed 4-armed spiral of Fig 6.1.")
+    write_csv(table, Path(out).with_suffix(".csv"))
+    return table
+
+
 def main(argv=None):
     from .common import Parser, checked_output
 
@@ -193,6 +353,20 @@ def main(argv=None):
     p.add_argument("--runs", nargs="+", required=True, metavar="RUN_DIR",
                    help="folders of disk runs with self-gravity (and sinks)")
     p.add_argument("--out", required=True, metavar="PNG")
+    p = sub.add_parser("fig7_2", help="thesis Fig 7.2")
+    p.add_argument("--gas", required=True, metavar="SNAPSHOT.nc",
+                   help="a snapshot of gas run in a live stellar disk (galsph disk "
+                   "--stellar-disk)")
+    p.add_argument("--stars", required=True, metavar="STARS.nc",
+                   help="the stellar disk's snapshot at the same time")
+    p.add_argument("--compare", metavar="SNAPSHOT.nc",
+                   help="the two-phase gas of the fixed spiral potential (Fig 6.1's run)")
+    p.add_argument("--out", required=True, metavar="PNG")
+    p = sub.add_parser("spiral_modes", help="arm number, pitch and contrast against time")
+    p.add_argument("--gas-run", required=True, metavar="RUN_DIR")
+    p.add_argument("--stars-run", required=True, metavar="RUN_DIR")
+    p.add_argument("--compare-run", metavar="RUN_DIR")
+    p.add_argument("--out", required=True, metavar="PNG")
     args = parser.parse_args(argv)
     checked_output(parser, args.out, ".png")
     with input_errors(parser):
@@ -200,6 +374,10 @@ def main(argv=None):
             if len(args.snapshots) > 2:
                 raise InputError("--snapshots: one or two snapshots")
             fig7_1(args.snapshots, args.out)
+        elif args.what == "fig7_2":
+            fig7_2(args.gas, args.stars, args.out, args.compare)
+        elif args.what == "spiral_modes":
+            spiral_modes(args.gas_run, args.stars_run, args.out, args.compare_run)
         else:
             collapse(args.runs, args.out)
     return 0

@@ -1,8 +1,8 @@
 """What the figures of the disk runs share (plots.ch4, ch6, ch7): a snapshot with its run's
 name (`Snap`, read by `read_snaps`), the column density maps in the pattern frame (`render`,
-drawn by `map_panel`, tabulated by `map_rows`, laid out by `column_figure`) on the one colour
-scale of thesis Chapter 4, the mass-against-density figure (Figs 4.3, 6.3) and the captions'
-run and time notes."""
+the inertial frame for a run in a live stellar disk; drawn by `map_panel`, tabulated by
+`map_rows`, laid out by `column_figure`) on the one colour scale of thesis Chapter 4, the
+mass-against-density figure (Figs 4.3, 6.3) and the captions' run and time notes."""
 from pathlib import Path
 
 import numpy as np
@@ -73,8 +73,12 @@ def times_note(snaps, thesis_times):
 
 
 def pattern_xy(snap):
+    """Positions in the frame of the spiral pattern; as they are for a run in a live stellar
+    disk, whose arms have no fixed pattern speed (Fig 7.2)."""
     from ..analysis.pattern import pattern_positions, snapshot_potential
 
+    if snap.ds.attrs.get("potential_class") == "LiveStellarDisk":
+        return snap.ds["x"].values, snap.ds["y"].values
     return pattern_positions(snap.ds, snapshot_potential(snap.ds, str(snap.path)).spiral)
 
 
