@@ -236,3 +236,10 @@ clumps:
   section: [-7.8, -6.6, -2.9, -1.7]
   quarter: [-10.0, 0.0, -10.0, 0.0]
   lv: {runs: [T50], two_phase_run: two-phase, time: 100, threshold: 10}
+# Section 7.2's simulations, Fig 7.1 (self-gravity, `gravity`) and Fig 7.2 (a live stellar disk,
+# `stellar_disk`), are in config/thesis.yaml (and tiny in config/smoke.yaml): at this profile's
+# sizes Fig 7.2 alone would add about 25 CPU minutes (5e4 stars for 250 Myr and 1e5 two-phase
+# gas in their potential for 200 Myr; benchmarks/2026-12-25-live-stellar-disk), and the default
+# already takes its hour.
+gravity: {collapse: []}
+stellar_disk: {runs: []}
