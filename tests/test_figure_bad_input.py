@@ -196,6 +196,12 @@ CASES = [
     ("ch5-point-inf", "ch5", "fig5_3 --h2 {h2} --snapshots {disk} --point inf 0 "
      "--out {out}/f.png", ["--point", "inf"]),
     # --- Section 6.2 dynamics and H2
+    # --- Chapter 7
+    ("ch7-fig7_2-not-live", "ch7", "fig7_2 --gas {disk} --stars {disk} --out {out}/f.png",
+     ["--gas", "not from a run in a live stellar disk"]),
+    ("ch7-modes-stars-missing", "ch7",
+     "spiral_modes --gas-run {dir} --stars-run {dir}/no-such-run --out {out}/f.png",
+     ["--stars-run", "no-such-run", "no stellar-disk snapshots"]),
     ("ch6-wrong-kind", "ch6",
      "ch6_two_phase --two-phase {catalogue} --single-phase {disk} --out {out}/t.csv",
      ["--two-phase", "catalogue.nc", "cloud catalogue"]),

@@ -3,6 +3,7 @@ the leapfrog, a hot disk in equilibrium keeps its surface density (and one out o
 does not), resume and thread count change no bit."""
 import numba
 import numpy as np
+import pandas as pd
 import pytest
 import xarray as xr
 
@@ -129,7 +130,7 @@ def test_gas_runs_in_the_live_disk(small_run, tmp_path):
     _, stars, _ = small_run
     ics = make_disk_ics(run_settle(60, t_settle=10.0, potential={"spiral": False}),
                         temperature=1e4)
-    paths = run_disk(ics, tmp_path / "gas", 2.0, snapshot_every=1.0, temperature=1e4,
+    paths = run_disk(ics, tmp_path / "gas", 5.0, snapshot_every=5.0, temperature=1e4,
                      stellar_disk=stars, threads=1)
     import yaml
 
@@ -141,6 +142,27 @@ def test_gas_runs_in_the_live_disk(small_run, tmp_path):
         run_disk(ics, tmp_path / "long", 30.0, snapshot_every=10.0, temperature=1e4,
                  stellar_disk=stars)
     assert not (tmp_path / "long").exists()
+
+
+def test_fig7_2_measures_the_stars_and_the_gas_at_one_time(small_run, tmp_path):
+    from galsph.experiments.disk import run_disk
+    from galsph.experiments.disk_ics import make_disk_ics
+    from galsph.experiments.settle import run_settle
+    from galsph.plots.ch7 import fig7_2
+
+    _, stars, _ = small_run
+    ics = make_disk_ics(run_settle(200, t_settle=10.0, potential={"spiral": False}),
+                        temperature=1e4)
+    gas = run_disk(ics, tmp_path / "gas", 5.0, snapshot_every=5.0, temperature=1e4,
+                   stellar_disk=stars, threads=1)[-1]
+    measured = fig7_2(gas, stars / "stars_0005.00Myr.nc", tmp_path / "f.png")
+    assert list(measured["component"]) == ["stars", "gas"]
+    assert (measured["m_dominant"] >= 2).all() and (measured["contrast"] > 1).all()
+    numbers = pd.read_csv(tmp_path / "f_numbers.csv", comment="#")
+    assert len(numbers) == 8 and set(numbers["figure"]) == {"fig7_2"}
+    with pytest.raises(InputError, match="at 0 Myr, the gas at 5"):
+        fig7_2(gas, stars / "stars_0000.00Myr.nc", tmp_path / "g.png")
+    assert not (tmp_path / "g.png").exists()
 
 
 def test_the_command_line_draws_and_runs_the_disk(tmp_path):

@@ -123,6 +123,7 @@ def run_stellar_disk(ics, out_dir, t_end, dt=0.5, snapshot_every=5.0, theta=0.5,
         acc, phi_self, phi_rigid = star_accelerations(x, mass, soft, rigid, theta)
         e0 = (float(read_dataset(paths[0]).attrs["energy_total"]) if first is not None
               else energy_and_lz(x, v, mass, phi_self, phi_rigid)[0])
+
         def deliver(ds, path):
             write_dataset(ds, path)
             link_file(path, delivered / path.name, replace=True)

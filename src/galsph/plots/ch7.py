@@ -145,10 +145,10 @@ def fig7_1(paths, out):
               Path(out).with_name(Path(out).stem + "_numbers.csv"))
 
 
-def run_snapshots(run_dir):
+def run_snapshots(run_dir, flag="--runs"):
     paths = sorted(Path(run_dir).glob(SNAPSHOT_GLOB))
     if not paths:
-        raise InputError(f"--runs: {run_dir} holds no disk snapshots")
+        raise InputError(f"{flag}: {run_dir} holds no disk snapshots")
     return paths
 
 
@@ -300,14 +300,14 @@ def spiral_modes(gas_run, stars_run, out, compare_run=None):
     """The spiral measures against time (module docstring)."""
     from ..names import STAR_SNAPSHOT_GLOB
 
-    series = [("stars", sorted(Path(stars_run).glob(STAR_SNAPSHOT_GLOB)), read_stars),
-              ("gas", run_snapshots(gas_run), None)]
+    stars = sorted(Path(stars_run).glob(STAR_SNAPSHOT_GLOB))
+    if not stars:
+        raise InputError(f"--stars-run: {stars_run} holds no stellar-disk snapshots")
+    series = [("stars", stars, read_stars), ("gas", run_snapshots(gas_run, "--gas-run"), None)]
     if compare_run:
-        series.append(("fixed", run_snapshots(compare_run), None))
+        series.append(("fixed", run_snapshots(compare_run, "--compare-run"), None))
     rows = []
     for component, paths, reader in series:
-        if not paths:
-            raise InputError(f"{stars_run} holds no stellar-disk snapshots")
         for path in paths:
             ds = (reader("--stars-run", path) if reader else
                   read_snapshot("--gas-run", path, SNAPSHOT_VARIABLES))
