@@ -18,7 +18,8 @@ def test_smoke_chapter4_products_match_direct_calls(smoke_workflow):
     for target in targets:
         assert (work / target).is_file()
     assert (work / "results/figures/fig4_16.csv").is_file()
-    runs = config["disk"]["runs"]
+    # the runs of the fixed spiral: a run in a live stellar disk has no pattern to measure
+    runs = [run for run in config["disk"]["runs"] if "stellar_disk" not in run]
     ring, spur = [], []
     for run in runs:  # the snapshot nearest 100 and 160 Myr: the last of these short runs
         last = f"snapshot_{float(run['t_end']):07.2f}Myr.nc"

@@ -186,6 +186,7 @@ def test_catalogue_and_cloud_figures_run_on_a_synthetic_disk(tmp_path):
         {"name": "syn2", "ics": "syn2", "two_phase": True, "t_end": 20, "snapshot_every": 10}]
     config["zoom"] = {"runs": []}
     config["gravity"] = {}
+    config["stellar_disk"] = {}
     config["h2"] = {"threads": 1, "runs": ["syn1", "syn2"], "sweeps": [],
                     "variants": {"runs": ["syn1"], "list": []}, "resolution_runs": ["syn1"],
                     "figures": {"single_run": "syn1", "two_phase_run": "syn2",

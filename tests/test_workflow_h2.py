@@ -27,6 +27,7 @@ def write_config(path, masses=(0.1, 1, 10), dust=True):
                                "snapshot_every": 10}]
     config["zoom"] = {"runs": []}
     config["gravity"] = {}
+    config["stellar_disk"] = {}
     config["h2"] = {
         "threads": 1, "model": {"dust": dust}, "runs": ["syn"],
         "sweeps": [{"name": "s", "run": "syn", "disk_mass_factor": list(masses),

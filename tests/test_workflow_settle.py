@@ -26,15 +26,16 @@ def test_smoke_settle_and_ics_match_direct_calls(smoke_workflow):
     stable = lambda attrs: {k: v for k, v in attrs.items() if k not in VOLATILE}  # noqa: E731
     settled = {}
     for s in sets:
-        n = s["n"]
-        if n not in settled:
-            settled[n] = run_settle(n, seed=1, t_settle=config["settle"]["t_settle"],
-                                    potential={"n_arms": s.get("n_arms", 4)})
-            ran = read_dataset(work / f"results/settle/n{n}_arms4.nc")
-            xr.testing.assert_allclose(ran, settled[n])
-            assert stable(ran.attrs) == stable(settled[n].attrs)
+        key = n, spiral = s["n"], s.get("spiral", True)
+        if key not in settled:
+            settled[key] = run_settle(n, seed=1, t_settle=config["settle"]["t_settle"],
+                                      potential={"n_arms": s.get("n_arms", 4), "spiral": spiral})
+            tail = "" if spiral else "_axisymmetric"
+            ran = read_dataset(work / f"results/settle/n{n}_arms4{tail}.nc")
+            xr.testing.assert_allclose(ran, settled[key])
+            assert stable(ran.attrs) == stable(settled[key].attrs)
         options = {"two_phase": True} if s.get("two_phase") else {"temperature": s["temperature"]}
-        direct = make_disk_ics(settled[n], seed=1, **options)
+        direct = make_disk_ics(settled[key], seed=1, **options)
         ran = read_dataset(work / f"results/ics/{s['name']}.nc")
         xr.testing.assert_allclose(ran, direct)
         assert stable(ran.attrs) == stable(direct.attrs)

@@ -38,12 +38,12 @@ def test_the_report_names_every_manifest_entry(smoke_workflow):
              and (smoke_workflow / e["output"]).is_file()]
     built_extras = [e for e in extras if (smoke_workflow / e["output"]).is_file()]
     assert page.count("class='status reproduced'") == len(built) + len(built_extras)
-    assert len(built) >= 60  # of 81: the smoke config has no runs for Figs 2.9, 2.11, 4.4, ...
+    assert len(built) >= 60  # of 84: the smoke config has no runs for Figs 2.9, 2.11, 4.4, ...
     missing = [e for e in figures if e.get("status") == "reproduced" and e not in built]
     missing += [e for e in extras if e not in built_extras]
     assert page.count("class='status missing'") == len(missing)
     not_reproduced = [e for e in figures if e.get("status") != "reproduced"]
-    assert page.count("class='status not-reproduced'") == len(not_reproduced) == 7
+    assert page.count("class='status not-reproduced'") == len(not_reproduced) == 6
     assert "<code>smoke</code>" in page
 
 
