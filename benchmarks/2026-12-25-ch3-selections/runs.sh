@@ -23,3 +23,7 @@ run sp-nested 200000 1 ""
 for n in 100000 200000; do run sp-clumps0.1 $n 1 -a2b4 --alpha 2 --beta 4; done
 # then: measure.sh DISP RUN... (sinusoidal potential: t = 0.3; shock tubes: --times "...")
 #       python slopes.py DISP slopes.csv; python table.py slopes.csv table.csv
+# 3. (stop 39) the shock tubes' clumpy rows and the fractals at 2e5, seed 1:
+#    for scene in st-m10-clumps0.1 st-m20-clumps0.1 st-m10-clumps0.2 st-m20-clumps0.2 \
+#                 sp-fractal2.7 sp-fractal2.2; do run $scene 200000 1 ""; done
+#    measured with measure.sh (--times 0.35 for Mach 10, 0.15 for Mach 20, 0.3 for the fractals)
