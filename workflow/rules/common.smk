@@ -216,7 +216,7 @@ SPIRAL_RUNS = {name: run for name, run in DISK_RUNS.items() if "stellar_disk" no
 
 
 def disk_times(run):
-    """Snapshot times (Myr) of a disk run: every snapshot_every from 0 to t_end."""
+    """Snapshot times (Myr) of a disk or stellar-disk run: every snapshot_every from 0 to t_end."""
     n = round(run["t_end"] / run["snapshot_every"])
     return [k * run["snapshot_every"] for k in range(n + 1)]
 
@@ -285,12 +285,14 @@ def stellar_dir(name):
     return f"results/stellar/{name}"
 
 
+def star_snapshot(name, t):
+    """Path of the snapshot of stellar-disk run `name` at t Myr."""
+    return f"{stellar_dir(name)}/{star_snapshot_name(t)}"
+
+
 def star_snapshots(name):
     """Every snapshot of the stellar-disk run `name`, 0 to t_end."""
-    run = STELLAR_RUNS[name]
-    n = round(run["t_end"] / run["snapshot_every"])
-    return [f"{stellar_dir(name)}/{star_snapshot_name(k * run['snapshot_every'])}"
-            for k in range(n + 1)]
+    return [star_snapshot(name, t) for t in disk_times(STELLAR_RUNS[name])]
 
 
 def stellar_options(run):

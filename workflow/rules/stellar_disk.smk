@@ -25,7 +25,7 @@ for _name, _run in STELLAR_RUNS.items():
             f"logs/stellar/{_name}.benchmark.tsv"
         params:
             options=stellar_options(_run),
-            out_dir=stellar_dir(_name),
+            out_dir=lambda wildcards, output: os.path.dirname(output[0]),
         threads: STELLAR["threads"]
         priority: LONG_CHAIN_PRIORITY
         resources:
@@ -45,7 +45,7 @@ if STELLAR_FIG7_2:
     rule fig7_2:
         input:
             gas=disk_snapshot(_F72["gas"], _F72["time"]),
-            stars=f"{stellar_dir(_F72_STARS)}/{star_snapshot_name(_F72['time'])}",
+            stars=star_snapshot(_F72_STARS, _F72["time"]),
             compare=[disk_snapshot(_F72["compare"], _F72["time"])] if "compare" in _F72 else [],
         output:
             png="results/figures/fig7_2.png",

@@ -42,18 +42,19 @@ STAR_VARIABLES = ("x", "y", "z", "vx", "vy", "vz", "mass")
 
 
 def star_accelerations(x, mass, soft, rigid, theta):
-    """(acceleration (N, 3) in (km/s)^2/kpc, self-potential (N,), rigid potential (N,), both
-    (km/s)^2) of star particles at positions x (N, 3) kpc."""
+    """(acceleration (N, 3) in (km/s)^2/kpc, self-potential (N,) in (km/s)^2) of star particles
+    at positions x (N, 3) kpc."""
     acc, phi_self, _ = GravityTree(x, mass, soft).gravity(theta)
     ax, ay, az = rigid.acceleration(x[:, 0], x[:, 1], x[:, 2], 0.0)
     acc += np.stack([ax, ay, az], axis=1)
-    return acc, phi_self, rigid.phi(x[:, 0], x[:, 1], x[:, 2], 0.0)
+    return acc, phi_self
 
 
-def energy_and_lz(x, v, mass, phi_self, phi_rigid):
+def energy_and_lz(x, v, mass, phi_self, rigid):
     """Total energy (Msun (km/s)^2: kinetic + 1/2 sum m phi_self + sum m phi_rigid) and L_z
     (Msun kpc km/s) of the stars."""
     kinetic = 0.5 * math.fsum(mass * np.einsum("ij,ij->i", v, v))
+    phi_rigid = rigid.phi(x[:, 0], x[:, 1], x[:, 2], 0.0)
     potential = 0.5 * math.fsum(mass * phi_self) + math.fsum(mass * phi_rigid)
     lz = math.fsum(mass * (x[:, 0] * v[:, 1] - x[:, 1] * v[:, 0]))
     return kinetic + potential, lz
@@ -120,18 +121,17 @@ def run_stellar_disk(ics, out_dir, t_end, dt=0.5, snapshot_every=5.0, theta=0.5,
             log.info("resuming from %s", paths[first])
         mass = ds0["mass"].values.astype(np.float64)
         soft = model.softening
-        acc, phi_self, phi_rigid = star_accelerations(x, mass, soft, rigid, theta)
-        e0 = (float(read_dataset(paths[0]).attrs["energy_total"]) if first is not None
-              else energy_and_lz(x, v, mass, phi_self, phi_rigid)[0])
+        acc, phi_self = star_accelerations(x, mass, soft, rigid, theta)
 
         def deliver(ds, path):
             write_dataset(ds, path)
             link_file(path, delivered / path.name, replace=True)
 
         if first is None:
-            deliver(_snapshot(ds0, x, v, 0.0, e0,
-                              energy_and_lz(x, v, mass, phi_self, phi_rigid)[1], e0, prov),
-                    paths[0])
+            e0, lz0 = energy_and_lz(x, v, mass, phi_self, rigid)
+            deliver(_snapshot(ds0, x, v, 0.0, e0, lz0, e0, prov), paths[0])
+        else:
+            e0 = float(read_dataset(paths[0]).attrs["energy_total"])
         h = dt / units.KPC_PER_KMS_IN_MYR  # the step in kpc / (km/s)
         bar = None
         if progress:
@@ -144,11 +144,11 @@ def run_stellar_disk(ics, out_dir, t_end, dt=0.5, snapshot_every=5.0, theta=0.5,
                 for _ in range(steps):
                     v += 0.5 * h * acc
                     x += h * v
-                    acc, phi_self, phi_rigid = star_accelerations(x, mass, soft, rigid, theta)
+                    acc, phi_self = star_accelerations(x, mass, soft, rigid, theta)
                     v += 0.5 * h * acc
                     if bar is not None:
                         bar.update(1)
-                energy, lz = energy_and_lz(x, v, mass, phi_self, phi_rigid)
+                energy, lz = energy_and_lz(x, v, mass, phi_self, rigid)
                 deliver(_snapshot(ds0, x, v, times[k], energy, lz, e0, prov), paths[k])
                 log.info("t = %.2f Myr: energy drift %.3g", times[k], (energy - e0) / abs(e0))
         finally:

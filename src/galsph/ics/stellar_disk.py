@@ -18,7 +18,8 @@ The model (`StellarDiskModel`):
 - The stars' pull in the velocities is that of the thin exponential disk (Freeman 1970),
   v^2 = 4 pi G Sigma_0 R_d y^2 [I0(y) K0(y) - I1(y) K1(y)], y = R / (2 R_d): its thickness, the
   truncation and the softening are left out of the equilibrium, so the disk relaxes a little at
-  the start (`tests/ics/test_stellar_disk.py` bounds it).
+  the start (`tests/experiments/test_stellar_disk.py` bounds it: a hot disk keeps its ring
+  counts within 4 Poisson errors over 100 Myr).
 - Velocities in the epicyclic approximation (Hernquist 1993): sigma_R = Q 3.36 G Sigma / kappa
   (Toomre 1964), sigma_phi^2 = sigma_R^2 kappa^2 / (4 Omega^2), and the mean rotation from the
   radial Jeans equation without the tilt term (Binney & Tremaine 2008, eq 4.228),
@@ -30,6 +31,7 @@ Orientation as the gas (`potentials.galactic`): the stars turn clockwise seen fr
 """
 import math
 from dataclasses import asdict, dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -118,14 +120,16 @@ class StellarDiskModel:
         r2, rc2 = self.r_match ** 2, thesis.disk.parameters()["rc"] ** 2
         return {**thesis.parameters(), "v0": math.sqrt(self._rigid_vc2() * (r2 + rc2) / r2)}
 
+    @cached_property
     def rigid_potential(self):
+        """The rigid part as a GalacticPotential (built once per model)."""
         from ..potentials import GalacticPotential
 
         return GalacticPotential(**self.rigid_parameters())
 
     def circular_velocity2(self, r):
         """Total v_c^2 (rigid + stars), (km/s)^2."""
-        return self.rigid_potential().circular_velocity(r) ** 2 + self.stars_vc2(r)
+        return self.rigid_potential.circular_velocity(r) ** 2 + self.stars_vc2(r)
 
     def kappa2(self, r):
         """Epicyclic frequency squared, kappa^2 = dv_c^2/dR / R + 2 v_c^2 / R^2, (km/s/kpc)^2."""

@@ -8,11 +8,12 @@ star moves on the cubic Hermite curve through its positions and velocities at bo
     x(t) = h00 x_k + h10 D v_k + h01 x_k+1 + h11 D v_k+1,   D = t_k+1 - t_k, s = (t - t_k)/D,
     h00 = 2s^3 - 3s^2 + 1, h10 = s^3 - 2s^2 + s, h01 = -2s^3 + 3s^2, h11 = s^3 - s^2,
 continuous in position and velocity, with an error of order D^4 |d^4x/dt^4| / 384: for
-D = 5 Myr a median of 1-2.4e-4 kpc and a 99th percentile of 3.5e-3 kpc against the run
-(the worst stars within 0.3 kpc of the centre), where the softening is 0.1 kpc and a straight
-line between the ends is about 100 times worse (tests/potentials/test_live.py).  The stars' pull at a point is their
-Barnes-Hut tree (`galsph.gravity`, the run's theta and softening) built on those positions, one
-tree per time asked for (the last is kept, so the engine's many calls at one time share it).
+D = 5 Myr a median of 1-2.4e-4 kpc and a 99th percentile of 3.5e-3 kpc against the run (the
+worst stars within 0.3 kpc of the centre), where the softening is 0.1 kpc and a straight line
+between the ends is about 100 times worse (tests/potentials/test_live.py).  The stars' pull at a
+point is their Barnes-Hut tree (`galsph.gravity`, the run's theta and softening) built on those
+positions, one tree per time asked for (the last is kept, so the engine's many calls at one time
+share it).
 Outside the run's time span the potential refuses (ValueError), so a gas run cannot outlast
 its stars.
 """
