@@ -112,9 +112,9 @@ def disk_set(n, seed=4):
 
 SETS = {"uniform": uniform_set, "clumped": clumped_set, "disk": disk_set}
 # (median, 99th percentile) of |a_tree - a_direct| / |a_direct| allowed at each theta, for
-# 2e4 particles: 2.5-3 times the largest over the three sets measured
-# (benchmarks/2026-12-24-gravity/accuracy.csv; at theta = 0.5 the median is 3-6e-4).
-ERROR_BOUNDS = {0.3: (2e-4, 1e-3), 0.5: (1.5e-3, 6e-3), 0.7: (5e-3, 2.5e-2), 1.0: (2.5e-2, 0.2)}
+# 2e4 particles: about 3 times the largest over the three sets measured
+# (benchmarks/2026-12-25-group-walk/accuracy_new.csv; at theta = 0.5 the median is 1.2-3.5e-4).
+ERROR_BOUNDS = {0.3: (2e-4, 1e-3), 0.5: (1e-3, 5e-3), 0.7: (3e-3, 1.5e-2), 1.0: (1.5e-2, 7e-2)}
 
 
 @pytest.fixture(scope="module", params=list(SETS))
@@ -176,14 +176,38 @@ def test_tree_does_not_depend_on_the_thread_count():
 
 
 def test_active_particles_only():
-    """Block timesteps: the inactive get zeros, the active exactly what the full walk gives."""
+    """Block timesteps: the inactive get zeros and no work; the active are walked in groups of
+    their own (each group's box spans its active particles only), so they get the pull of a
+    tree walk as accurate as the full one, and the same pull from a tree built afresh."""
     pos, mass, soft = uniform_set(4000)
     tree = GravityTree(pos, mass, soft)
-    full = tree.gravity(0.5)
     active = np.arange(4000) % 7 == 3
     part = tree.gravity(0.5, active)
-    assert np.array_equal(part[0][active], full[0][active])
     assert np.all(part[0][~active] == 0.0) and np.all(part[2][~active] == 0)
+    assert np.all(part[2][active] > 0)
+    again = GravityTree(pos, mass, soft).gravity(0.5, active)
+    for a, b in zip(part, again):
+        assert np.array_equal(a, b)
+    ref, _ = direct_gravity(pos, mass, soft)
+    median, p99 = ERROR_BOUNDS[0.5]
+    err = relative_errors(part[0][active], ref[active])
+    assert np.median(err) < median and np.percentile(err, 99) < p99
+
+
+def test_massless_particles_feel_the_pull_and_exert_none():
+    """Tracers (mass 0) clumped so tightly that whole leaves are massless: the walk skips those
+    leaves, and every particle, tracers included, gets the direct sum's pull."""
+    pos, mass, soft = uniform_set(3000)
+    rng = np.random.default_rng(7)
+    tracers = 0.5 + 1e-3 * rng.standard_normal((64, 3))
+    pos = np.concatenate([pos, tracers])
+    mass = np.concatenate([mass, np.zeros(64)])
+    soft = np.full(len(pos), 0.02)
+    acc, _, _ = tree_gravity(pos, mass, soft, 0.5)
+    ref, _ = direct_gravity(pos, mass, soft)
+    median, p99 = ERROR_BOUNDS[0.5]
+    err = relative_errors(acc, ref)
+    assert np.median(err) < median and np.percentile(err, 99) < p99
 
 
 @pytest.mark.parametrize("kwargs, words", [

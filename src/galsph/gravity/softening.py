@@ -24,27 +24,43 @@ SUPPORT = 2.0  # softening kernel radius in units of eps: Newtonian beyond
 
 
 @njit(cache=True, error_model="numpy", inline="always")
+def kernel_shapes(q, inv_q):
+    """(f(q), g(q)) of the table above from q and 1/q (infinite at q = 0, where it is not
+    used): every piece is evaluated and the right one selected, without branches, so that loops
+    over pairs vectorise."""
+    q2 = q * q
+    inv_q3 = inv_q * inv_q * inv_q
+    f_inner = 4.0 / 3.0 - 1.2 * q2 + 0.5 * q2 * q
+    f_outer = 8.0 / 3.0 - 3.0 * q + 1.2 * q2 - q2 * q / 6.0 - inv_q3 / 15.0
+    g_inner = 2.0 / 3.0 * q2 - 0.3 * q2 * q2 + 0.1 * q2 * q2 * q - 1.4
+    g_outer = (4.0 / 3.0 * q2 - q2 * q + 0.3 * q2 * q2 - q2 * q2 * q / 30.0 - 1.6
+               + inv_q / 15.0)
+    f = inv_q3 if q >= 2.0 else (f_inner if q < 1.0 else f_outer)
+    g = -inv_q if q >= 2.0 else (g_inner if q < 1.0 else g_outer)
+    return f, g
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def force_over_r(q):
     """f(q): the softened force of a unit mass at q = r/eps, divided by r, in units of 1/eps^3."""
-    if q >= 2.0:
-        return 1.0 / (q * q * q)
-    q2 = q * q
-    if q < 1.0:
-        return 4.0 / 3.0 - 1.2 * q2 + 0.5 * q2 * q
-    return (8.0 / 3.0 - 3.0 * q + 1.2 * q2 - q2 * q / 6.0
-            - 1.0 / (15.0 * q2 * q))
+    return kernel_shapes(q, 1.0 / q)[0]
 
 
 @njit(cache=True, error_model="numpy", inline="always")
 def potential_shape(q):
     """g(q): the softened potential of a unit mass at q = r/eps, in units of G/eps (< 0)."""
-    if q >= 2.0:
-        return -1.0 / q
-    q2 = q * q
-    if q < 1.0:
-        return 2.0 / 3.0 * q2 - 0.3 * q2 * q2 + 0.1 * q2 * q2 * q - 1.4
-    return (4.0 / 3.0 * q2 - q2 * q + 0.3 * q2 * q2 - q2 * q2 * q / 30.0 - 1.6
-            + 1.0 / (15.0 * q))
+    return kernel_shapes(q, 1.0 / q)[1]
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def pair_kernel(r, inv_r, eps_i, inv_eps_i, eps_j, inv_eps_j):
+    """(F, P) of `pair_terms` from the distance, its inverse and both softenings with their
+    inverses (one division per pair, for loops that have the inverses at hand)."""
+    fi, gi = kernel_shapes(r * inv_eps_i, inv_r * eps_i)
+    fj, gj = kernel_shapes(r * inv_eps_j, inv_r * eps_j)
+    f = 0.5 * (fi * inv_eps_i * inv_eps_i * inv_eps_i + fj * inv_eps_j * inv_eps_j * inv_eps_j)
+    p = 0.5 * (gi * inv_eps_i + gj * inv_eps_j)
+    return f, p
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -52,8 +68,4 @@ def pair_terms(r2, eps_i, eps_j):
     """(F, P) of a pair at squared distance r2: a_i = -G m_j (x_i - x_j) F and
     phi_i = G m_j P, each the mean of the kernels of eps_i and eps_j."""
     r = r2 ** 0.5
-    ii = 1.0 / eps_i
-    ij = 1.0 / eps_j
-    f = 0.5 * (force_over_r(r * ii) * ii * ii * ii + force_over_r(r * ij) * ij * ij * ij)
-    p = 0.5 * (potential_shape(r * ii) * ii + potential_shape(r * ij) * ij)
-    return f, p
+    return pair_kernel(r, 1.0 / r, eps_i, 1.0 / eps_i, eps_j, 1.0 / eps_j)

@@ -623,8 +623,9 @@ class Simulation:
 
     def _gravity_tree(self):
         """The self-gravity tree of the current positions, softened by h or the fixed
-        `gravity_softening`: a tree of its own, with leaves of 16 (on the engine's kd-tree,
-        leaves of 32, a disk step took 5-20% longer: benchmarks/2026-12-24-sinks)."""
+        `gravity_softening`: a tree of its own, with leaves of 8 (`GravityTree`; on the
+        engine's kd-tree, leaves of 32, a disk step took 5-20% longer with the walk per particle
+        of benchmarks/2026-12-24-sinks)."""
         return gravity_tree.GravityTree(self.x, self.mass, self._softening())
 
     def _softening(self):
