@@ -210,6 +210,25 @@ def test_massless_particles_feel_the_pull_and_exert_none():
     assert np.median(err) < median and np.percentile(err, 99) < p99
 
 
+def test_pull_at_other_points_matches_direct_summation():
+    """`at_points` (the stars' pull at the gas of a live disk, the gas's at the sinks): points
+    not in the tree, sorted into groups of their own, get the direct sum's pull and potential
+    within the tree's bounds; a softening that is not > 0 is refused."""
+    pos, mass, soft = disk_set(8000)
+    points = disk_set(3000, seed=11)[0]
+    everything = np.concatenate([pos, points])
+    ref_acc, ref_phi = direct_gravity(everything, np.concatenate([mass, np.zeros(3000)]),
+                                      np.concatenate([soft, np.full(3000, 0.1)]))
+    tree = GravityTree(pos, mass, soft)
+    acc, phi = tree.at_points(points, 0.1, 0.5)
+    median, p99 = ERROR_BOUNDS[0.5]
+    err = relative_errors(acc, ref_acc[8000:])
+    assert np.median(err) < median and np.percentile(err, 99) < p99
+    assert np.max(np.abs(phi / ref_phi[8000:] - 1.0)) < 1e-3
+    with pytest.raises(InputError, match="soft"):
+        tree.at_points(points, 0.0)
+
+
 @pytest.mark.parametrize("kwargs, words", [
     ({"soft": 0.0}, "soft"), ({"soft": -0.1}, "soft"), ({"mass": -1.0}, "mass"),
     ({"theta": 0.0}, "theta"), ({"theta": 1.6}, "theta"), ({"pos": np.zeros((5, 2))}, "pos"),

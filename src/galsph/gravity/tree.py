@@ -32,7 +32,7 @@ from numba import njit, prange
 
 from .. import units
 from ..errors import InputError
-from ..sph.neighbours import build_order, node_ranges, refit, tree_depth
+from ..sph.neighbours import active_bounds, build_order, node_ranges, refit, tree_depth
 from .direct import checked_active, checked_inputs
 from .softening import pair_kernel
 
@@ -285,20 +285,9 @@ def _walk_groups(qx, qeps, qactive, own, gstart, gend, theta, x, m, eps, depth, 
         for grp in range(c * n_groups // n_chunks, (c + 1) * n_groups // n_chunks):
             s = gstart[grp]
             e = gend[grp]
-            eps_g = 0.0
-            n_active = 0
-            for a in range(3):
-                lo[a] = np.inf
-                hi[a] = -np.inf
-            for i in range(s, e):
-                if qactive[i]:
-                    n_active += 1
-                    eps_g = max(eps_g, qeps[i])
-                    for a in range(3):
-                        lo[a] = min(lo[a], qx[i, a])
-                        hi[a] = max(hi[a], qx[i, a])
-            if n_active == 0:
-                continue
+            eps_g = active_bounds(s, e, qactive, qx, qeps, lo, hi)
+            if eps_g == 0.0:
+                continue  # no active point (softenings are > 0)
             n_nodes, n_leaves = _group_lists(lo, hi, eps_g, inv_theta, depth, box_lo, box_hi,
                                              epsmax, mass, com, size, offset, stack, nodes,
                                              leaves)
@@ -387,6 +376,10 @@ class GravityTree:
         pts = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 3)
         eps = np.ascontiguousarray(np.broadcast_to(np.asarray(soft, dtype=np.float64),
                                                    (pts.shape[0],)))
+        if not np.all(np.isfinite(pts)):
+            raise InputError("points must be finite")
+        if not np.all(np.isfinite(eps) & (eps > 0.0)):
+            raise InputError("soft must be finite and > 0")
         n = pts.shape[0]
         if n == 0:
             return np.zeros((0, 3)), np.zeros(0)
