@@ -27,6 +27,6 @@ for n in 100000 200000; do run sp-clumps0.1 $n 1 -a2b4 --alpha 2 --beta 4; done
 #    for scene in st-m10-clumps0.1 st-m20-clumps0.1 st-m10-clumps0.2 st-m20-clumps0.2 \
 #                 sp-fractal2.7 sp-fractal2.2; do run $scene 200000 1 ""; done
 #    measured with measure.sh (--times 0.35 for Mach 10, 0.15 for Mach 20, 0.3 for the fractals)
-# 4. (stop 40) seeds 2 and 3 of both fractals at 1e5, measured with measure.sh (t = 0.3):
-#    for scene in sp-fractal2.7 sp-fractal2.2; do for seed in 2 3; do
+# 4. (stop 40) seeds 2-5 of both fractals at 1e5, measured with measure.sh (t = 0.3):
+#    for scene in sp-fractal2.7 sp-fractal2.2; do for seed in 2 3 4 5; do
 #      run $scene 100000 $seed ""; done; done
