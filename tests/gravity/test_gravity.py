@@ -11,9 +11,19 @@ from galsph import units
 from galsph.errors import InputError
 from galsph.gravity import (GravityTree, direct_acceleration, direct_gravity, tree_acceleration,
                             tree_gravity)
-from galsph.gravity.softening import force_over_r, potential_shape
+from galsph.gravity.softening import kernel_shapes
 from galsph.ics.plummer import plummer_enclosed_mass, plummer_sphere
 from galsph.sph.kernel import kernel
+
+
+def force_over_r(q):
+    """f(q) of `softening`, through the kernel the engine evaluates."""
+    return kernel_shapes(q, np.inf if q == 0.0 else 1.0 / q)[0]
+
+
+def potential_shape(q):
+    """g(q) of `softening`, through the kernel the engine evaluates."""
+    return kernel_shapes(q, np.inf if q == 0.0 else 1.0 / q)[1]
 
 
 def test_softened_force_is_the_pull_of_the_kernel_spread_mass():

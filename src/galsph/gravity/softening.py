@@ -41,18 +41,6 @@ def kernel_shapes(q, inv_q):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def force_over_r(q):
-    """f(q): the softened force of a unit mass at q = r/eps, divided by r, in units of 1/eps^3."""
-    return kernel_shapes(q, 1.0 / q)[0]
-
-
-@njit(cache=True, error_model="numpy", inline="always")
-def potential_shape(q):
-    """g(q): the softened potential of a unit mass at q = r/eps, in units of G/eps (< 0)."""
-    return kernel_shapes(q, 1.0 / q)[1]
-
-
-@njit(cache=True, error_model="numpy", inline="always")
 def pair_kernel(r, inv_r, eps_i, inv_eps_i, eps_j, inv_eps_j):
     """(F, P) of `pair_terms` from the distance, its inverse and both softenings with their
     inverses (one division per pair, for loops that have the inverses at hand)."""
